@@ -1,0 +1,1 @@
+# monitor/: the composition root and the `scorpius` executable. May use: everything.
