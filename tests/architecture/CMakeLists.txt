@@ -1,0 +1,1 @@
+scorpius_test(architecture_tests SOURCES include_edges_test.cpp DEPS soccer)
