@@ -1,3 +1,28 @@
-# agent/: the team. May use: soccer, protocol (and fuzzylite).
-add_library(agent INTERFACE)
-target_link_libraries(agent INTERFACE soccer protocol)
+# agent/: the team. May use: soccer, protocol (and fuzzylite, nlohmann_json, Eigen).
+# Explicit source list: add new agent sources here.
+scorpius_library(agent
+  SOURCES
+    fuzzy/fuzzy_engine.cpp
+    fuzzy/lookup_surface.cpp
+    fuzzy/pass_type_engine.cpp
+    fuzzy/positioning_engine.cpp
+    fuzzy/strategy_engine.cpp
+    strategy/ball_ownership.cpp
+    strategy/formation.cpp
+    strategy/positioning.cpp
+    strategy/strategic_area.cpp
+  PUBLIC_DEPS soccer protocol Eigen3::Eigen
+  PRIVATE_DEPS fuzzylite::fuzzylite nlohmann_json::nlohmann_json)
+# Part 1 (world model, skills, decision makers, connection):
+target_sources(agent PRIVATE world/world_model.cpp world/world_estimator.cpp)
+target_sources(agent PRIVATE world/localisation.cpp world/say_codec.cpp)
+target_sources(agent PRIVATE decide/agent_params_json.cpp)
+target_sources(agent PRIVATE decide/time_models.cpp decide/can_shoot_to_position.cpp)
+target_sources(agent PRIVATE decide/shoot_to_goal.cpp decide/can_pass.cpp decide/can_dribble.cpp)
+target_sources(agent PRIVATE decide/find_opponent_to_mark.cpp)
+target_sources(agent PRIVATE skills/action.cpp skills/basic_skills.cpp skills/go_to.cpp)
+target_sources(agent PRIVATE skills/kick_to_skill.cpp)
+target_sources(agent PRIVATE skills/ball_skills.cpp skills/mark_skill.cpp)
+target_sources(agent PRIVATE skills/find_ball_skill.cpp skills/say_skill.cpp)
+target_sources(agent PRIVATE decide/phase1.cpp)
+target_sources(agent PRIVATE connection/agent_connection.cpp)

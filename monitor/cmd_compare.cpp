@@ -32,17 +32,10 @@ int runCompare(const CompareArgs& args) {
     return 2;
   }
   const render::Tolerance tol{args.maxChannelDelta, args.maxDifferingPixels};
-  const auto result = render::compareImages(*expected, *actual, tol);
-  if (!result) {
-    std::cerr << "scorpius compare: " << result.error().message << "\n";
-    return 2;
-  }
-  std::cout << (result->match ? "match" : "MISMATCH") << ": " << result->differingPixels
-            << " pixels differ by more than " << args.maxChannelDelta << " (allowed "
-            << args.maxDifferingPixels << "), largest channel difference " << result->maxDelta
-            << "\n";
-  if (!args.diffOut.empty() && !result->match) {
-    const auto png = render::encodePng(result->diff, render::PngOptions{});
+  const render::CompareResult result = render::compareImages(*expected, *actual, tol);
+  std::cout << (result.match ? "match: " : "MISMATCH: ") << result.summary() << "\n";
+  if (!args.diffOut.empty() && !result.match) {
+    const auto png = render::encodePng(result.diff, render::PngOptions{});
     if (!png) {
       std::cerr << "scorpius compare: " << png.error().message << "\n";
       return 2;
@@ -53,7 +46,7 @@ int runCompare(const CompareArgs& args) {
     }
     std::cout << "diff written to " << args.diffOut << "\n";
   }
-  return result->match ? 0 : 1;
+  return result.match ? 0 : 1;
 }
 
 }  // namespace

@@ -12,7 +12,6 @@ struct ExitCode {
 };
 
 void addCompareCommand(CLI::App& app, ExitCode& exit);
-void addRenderCommand(CLI::App& app, ExitCode& exit);
 void addReplayCommand(CLI::App& app, ExitCode& exit);
 void addMonitorCommand(CLI::App& app, ExitCode& exit);
 void addDumpCommand(CLI::App& app, ExitCode& exit);

@@ -10,7 +10,6 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "scorpius3d 0.1.0");
   scorpius::cli::ExitCode exit;
   scorpius::cli::addCompareCommand(app, exit);
-  scorpius::cli::addRenderCommand(app, exit);
   scorpius::cli::addReplayCommand(app, exit);
   scorpius::cli::addMonitorCommand(app, exit);
   scorpius::cli::addDumpCommand(app, exit);

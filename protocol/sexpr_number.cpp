@@ -9,12 +9,14 @@ namespace {
 
 // Powers of ten that a double holds exactly: multiplying or dividing an exact mantissa by one
 // of them is a single correctly rounded IEEE operation (Clinger's fast path).
-constexpr std::array<double, 23> kExactPow10 = {
-    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr std::array<double, 23> kExactPow10 = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                                1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 constexpr std::uint64_t kMaxExactMantissa = std::uint64_t{1} << 53;
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 std::optional<double> parseWithFromChars(std::string_view atom) {
   double v = 0.0;
@@ -26,8 +28,8 @@ std::optional<double> parseWithFromChars(std::string_view atom) {
 
 struct Decimal {
   std::uint64_t mantissa = 0;
-  int exponent = 0;     // value = mantissa * 10^exponent
-  bool exact = true;    // false when digits were dropped: fall back to from_chars
+  int exponent = 0;   // value = mantissa * 10^exponent
+  bool exact = true;  // false when digits were dropped: fall back to from_chars
   bool negative = false;
 };
 
@@ -97,9 +99,12 @@ std::optional<double> parseDouble(std::string_view atom) {
 }
 
 std::optional<float> parseFloat(std::string_view atom) {
-  const auto v = parseDouble(atom);
-  if (!v) return std::nullopt;
-  return static_cast<float>(*v);
+  std::size_t p = 0;
+  float v = 0.0f;
+  if (scanFloatFast(atom.data(), atom.size(), p, v) && p == atom.size()) return v;
+  const auto d = parseDouble(atom);
+  if (!d) return std::nullopt;
+  return static_cast<float>(*d);
 }
 
 std::optional<std::int64_t> parseInt(std::string_view atom) {
@@ -112,8 +117,8 @@ std::optional<std::int64_t> parseInt(std::string_view atom) {
 
 void appendNumber(std::string& out, double v) {
   std::array<char, 32> buf{};
-  auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v,
-                                 std::chars_format::general, 6);
+  auto [ptr, ec] =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 6);
   if (ec != std::errc()) return;  // cannot happen: 32 bytes hold any %g form
   out.append(buf.data(), ptr);
 }

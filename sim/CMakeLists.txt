@@ -1,3 +1,18 @@
 # sim/: the embedded sphere-agent server. May use: soccer, protocol (and ODE).
-add_library(sim INTERFACE)
-target_link_libraries(sim INTERFACE soccer protocol)
+scorpius_library(sim
+  SOURCES
+    sim_params.cpp
+    server_profile.cpp
+    physics_world.cpp
+    effectors.cpp
+    referee.cpp
+    perceptors.cpp
+    step.cpp
+    agent_connection.cpp
+    match_server.cpp
+    monitor_view.cpp
+    trainer_commands.cpp
+    monitor_gateway.cpp
+    match_log.cpp
+  PUBLIC_DEPS soccer protocol
+  PRIVATE_DEPS PkgConfig::ODE nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,4 +1,4 @@
-# soccer/: the shared vocabulary (plain data). Depends on Eigen only.
-add_library(soccer INTERFACE)
-target_include_directories(soccer INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(soccer INTERFACE Eigen3::Eigen)
+# soccer/: the shared vocabulary (plain data) and the ball motion model. Depends on Eigen only.
+add_library(soccer STATIC ball_model.cpp)
+target_include_directories(soccer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(soccer PUBLIC Eigen3::Eigen)

@@ -1,0 +1,41 @@
+#pragma once
+// Time models behind the phase-1 decision makers: how long a player needs to reach a point
+// (the drive's first-order response, simspark-protocols.md §5.5.4), what ball a kick launches
+// (§5.5.3 scaled by the server profile), and our time to get behind the ball (the paper's Tr).
+
+#include <Eigen/Core>
+
+#include "agent/decide/agent_params.h"
+#include "agent/world/world_model.h"
+#include "soccer/frame.h"
+
+namespace scorpius::agent {
+
+// Time to cover distance_m from speed v0 along the way: s(t) = vT t - (vT - v0) tau (1 - e^-t/tau).
+[[nodiscard]] double travelTime(double distance_m, const BodyParams& body, double v0_mps = 0.0);
+
+// Distance covered in t seconds from rest at full drive.
+[[nodiscard]] double travelDistance(double t_s, const BodyParams& body);
+
+// A player's time to come within reach_m of a point, its velocity towards the point counted.
+[[nodiscard]] double playerTimeTo(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                                  const Eigen::Vector2d& to, double reach_m,
+                                  const BodyParams& body);
+
+// The ball right after a kick from `ball` towards direction_rad (own frame).
+[[nodiscard]] BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad,
+                                     double elevation_rad, double power, const AgentParams& p);
+
+// Kick power that launches a ball at speed_mps (ground or airborne scale).
+[[nodiscard]] double powerForSpeed(double speed_mps, bool airborne, const BodyParams& body);
+
+// The point behind the ball from which a kick goes in direction_rad.
+[[nodiscard]] Eigen::Vector2d behindBallPoint(const Eigen::Vector2d& ball, double direction_rad,
+                                              double distance_m);
+
+// The paper's Tr: our time to get behind the ball for a kick in direction_rad, walking around
+// the ball when we stand on the wrong side, plus the kick's own delay.
+[[nodiscard]] double timeBehindBall(const WorldModel& wm, double direction_rad,
+                                    const AgentParams& p);
+
+}  // namespace scorpius::agent

@@ -1,0 +1,55 @@
+#pragma once
+// StrategyEngine: paper section IV team strategy over assets/fuzzy/strategy.fll. Ball
+// ownership (section IV.B) shifts the ball position before inference: the opponent's ball
+// is treated as closer to our goal, ours as closer to theirs (docs/fuzzy.md, "Ownership").
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "agent/fuzzy/fuzzy_engine.h"
+#include "agent/fuzzy/lookup_surface.h"
+#include "agent/strategy/ball_ownership.h"
+#include "agent/strategy/team_strategy.h"
+#include "soccer/result.h"
+
+namespace scorpius::agent {
+
+struct StrategyParams {
+  // Shift of BallPosition (m, team frame) per ownership; designed in docs/fuzzy.md.
+  double ourBallShift_m = 2.0;      // ownership 1: lean towards attack
+  double theirBallShift_m = -3.0;   // ownership 0: lean towards defence (losing it costs more)
+  double unknownBallShift_m = 0.0;  // ownership -1: the ball position alone
+};
+
+struct StrategyDecision {
+  Strategy strategy = Strategy::Careful;  // the term nearest the crisp value
+  double value = 1.0;                     // crisp Strategy output: 0 Danger .. 3 GoodToGoal
+  std::array<double, 4> memberships{};    // activation of Danger, Careful, Attack, GoodToGoal
+  double shiftedBallX_m = 0.0;            // the BallPosition the engine saw
+};
+
+class StrategyEngine {
+ public:
+  static EngineSpec spec();
+  // Surface grid: 0.05 m along BallPosition (601 nodes).
+  static Result<StrategyEngine> load(const std::string& fllPath, const StrategyParams& params = {});
+
+  [[nodiscard]] StrategyEngine clone() const;
+  StrategyDecision infer(double ballX_m, BallOwnership owner, FuzzyTrace* trace = nullptr);
+  [[nodiscard]] StrategyDecision lookup(double ballX_m, BallOwnership owner) const;
+  [[nodiscard]] double shiftedBallX(double ballX_m, BallOwnership owner) const;
+
+  [[nodiscard]] FuzzyEngine& engine() { return engine_; }
+  [[nodiscard]] const LookupSurface& surface() const { return *surface_; }
+  [[nodiscard]] const StrategyParams& params() const { return params_; }
+
+ private:
+  StrategyEngine(FuzzyEngine engine, std::shared_ptr<const LookupSurface> surface,
+                 const StrategyParams& params);
+  FuzzyEngine engine_;
+  std::shared_ptr<const LookupSurface> surface_;
+  StrategyParams params_;
+};
+
+}  // namespace scorpius::agent

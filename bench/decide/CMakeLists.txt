@@ -1,0 +1,1 @@
+scorpius_bench(decide SOURCES decide_bench.cpp DEPS agent)

@@ -1,0 +1,149 @@
+// appendPercept: the server-side writer of perceptor messages (agent_perceptors.h). The layout
+// copies rcssserver3d 0.7.3 byte for byte (fixtures/rcssserver3d-sphereagent-sample.txt).
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "protocol/agent_perceptors.h"
+
+namespace scorpius::protocol {
+namespace {
+
+// printf("%.2f") without printf: perceptor text is the embedded server's hottest path. Values
+// near a rounding tie, huge or non-finite go to snprintf, so the output is always identical.
+void appendFixed(std::string& out, double v) {
+  const double scaled = v * 100.0;
+  const double rounded = std::nearbyint(scaled);
+  if (!std::isfinite(v) || std::abs(scaled) > 1e15 ||
+      std::abs(std::abs(scaled - rounded) - 0.5) < 1e-6) {
+    char buf[64];
+    const int n = std::snprintf(buf, sizeof buf, "%.2f", v);
+    out.append(buf, static_cast<std::size_t>(n));
+    return;
+  }
+  if (std::signbit(v)) out += '-';
+  auto cents = static_cast<std::uint64_t>(std::abs(rounded));
+  char digits[24];
+  int n = 0;
+  const std::uint64_t whole = cents / 100, frac = cents % 100;
+  std::uint64_t w = whole;
+  do {
+    digits[n++] = static_cast<char>('0' + w % 10);
+    w /= 10;
+  } while (w > 0);
+  while (n > 0) out += digits[--n];
+  out += '.';
+  out += static_cast<char>('0' + frac / 10);
+  out += static_cast<char>('0' + frac % 10);
+}
+
+void appendPolar(std::string& out, const Polar& p) {
+  out += "(pol ";
+  appendFixed(out, p.dist_m);
+  out += ' ';
+  appendFixed(out, p.horizontal_deg);
+  out += ' ';
+  appendFixed(out, p.vertical_deg);
+  out += ')';
+}
+
+void appendGameState(std::string& out, const GameStatePercept& gs) {
+  out += "(GS ";
+  if (gs.unum) {
+    out += "(unum " + std::to_string(*gs.unum) + ") (team ";
+    out += sideName(gs.team);
+    out += ") ";
+  }
+  out += "(sl " + std::to_string(gs.scoreLeft) + ") (sr " + std::to_string(gs.scoreRight) + ") (t ";
+  appendFixed(out, gs.gameTime_s);
+  out += ") (pm ";
+  out += playModeName(gs.playMode);
+  out += "))";
+}
+
+void appendHear(std::string& out, const HeardMessage& h) {
+  out += "(hear ";
+  if (!h.team.empty()) out += h.team + " ";
+  appendFixed(out, h.gameTime_s);
+  out += ' ';
+  if (h.self) {
+    out += "self";
+  } else {
+    appendFixed(out, h.direction_deg);
+  }
+  out += ' ';
+  out += h.message;
+  out += ')';
+}
+
+void appendPlayer(std::string& out, const SeenPlayer& p) {
+  out += " (P (team " + p.team + ") (id " + std::to_string(p.id) + ")";
+  for (const auto& part : p.parts) {
+    out += ' ';
+    if (!part.name.empty()) out += "(" + part.name + " ";
+    appendPolar(out, part.pol);
+    if (!part.name.empty()) out += ')';
+  }
+  out += ')';
+}
+
+void appendVision(std::string& out, const Vision& v) {
+  out += "(See";
+  for (const auto& l : v.landmarks) {
+    out += " (" + l.name + " ";
+    appendPolar(out, l.pol);
+    out += ')';
+  }
+  if (v.ball) {
+    out += " (B ";
+    appendPolar(out, *v.ball);
+    out += ')';
+  }
+  for (const auto& p : v.players) appendPlayer(out, p);
+  for (const auto& l : v.lines) {
+    out += " (L ";
+    appendPolar(out, l.a);
+    out += ' ';
+    appendPolar(out, l.b);
+    out += ')';
+  }
+  if (v.myPos_m) {
+    out += " (mypos ";
+    appendFixed(out, (*v.myPos_m)[0]);
+    out += ' ';
+    appendFixed(out, (*v.myPos_m)[1]);
+    out += ' ';
+    appendFixed(out, (*v.myPos_m)[2]);
+    out += ')';
+  }
+  out += ')';
+}
+
+}  // namespace
+
+void appendPercept(std::string& out, const Percept& percept) {
+  out += "(time (now ";
+  appendFixed(out, percept.serverTime_s);
+  out += "))";
+  if (percept.gameState) appendGameState(out, *percept.gameState);
+  for (const auto& h : percept.heard) appendHear(out, h);
+  if (percept.agentState) {
+    const auto& a = *percept.agentState;
+    out += "(AgentState (pan_tilt " + std::to_string(a.pan_deg) + " " + std::to_string(a.tilt_deg) +
+           ") (battery ";
+    appendFixed(out, a.battery);
+    out += ") (temp ";
+    appendFixed(out, a.temperature);
+    out += "))";
+  }
+  if (percept.vision) appendVision(out, *percept.vision);
+}
+
+std::string writePercept(const Percept& percept) {
+  std::string out;
+  appendPercept(out, percept);
+  return out;
+}
+
+}  // namespace scorpius::protocol

@@ -1,0 +1,92 @@
+#include "render/gl_framebuffer.h"
+
+#include <cstring>
+#include <string>
+#include <utility>
+
+namespace scorpius::render {
+
+Result<GlFramebuffer::Target> GlFramebuffer::makeTarget(int width, int height, int samples) {
+  Target t;
+  glGenFramebuffers(1, &t.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+  glGenRenderbuffers(1, &t.colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.colour);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.colour);
+  glGenRenderbuffers(1, &t.depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    release(t);
+    return Error{"render: framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+                 " with " + std::to_string(samples) + " samples is incomplete (status 0x" +
+                 std::to_string(status) + ")"};
+  }
+  return t;
+}
+
+void GlFramebuffer::release(Target& target) {
+  if (target.fbo != 0) glDeleteFramebuffers(1, &target.fbo);
+  if (target.colour != 0) glDeleteRenderbuffers(1, &target.colour);
+  if (target.depth != 0) glDeleteRenderbuffers(1, &target.depth);
+  target = Target{};
+}
+
+Result<GlFramebuffer> GlFramebuffer::create(int width, int height, bool msaa) {
+  GlFramebuffer fb;
+  fb.width_ = width;
+  fb.height_ = height;
+  auto resolved = makeTarget(width, height, 0);
+  if (!resolved) return resolved.error();
+  fb.resolved_ = *resolved;
+  if (msaa) {
+    auto multi = makeTarget(width, height, 4);  // llvmpipe offers exactly 4 samples
+    if (!multi) return multi.error();
+    fb.multisampled_ = *multi;
+  }
+  return fb;
+}
+
+GlFramebuffer::~GlFramebuffer() {
+  release(resolved_);
+  release(multisampled_);
+}
+
+GlFramebuffer::GlFramebuffer(GlFramebuffer&& other) noexcept
+    : width_(other.width_),
+      height_(other.height_),
+      resolved_(std::exchange(other.resolved_, Target{})),
+      multisampled_(std::exchange(other.multisampled_, Target{})),
+      scratch_(std::move(other.scratch_)) {}
+
+void GlFramebuffer::bindForDrawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, multisampled_.fbo != 0 ? multisampled_.fbo : resolved_.fbo);
+  glViewport(0, 0, width_, height_);
+}
+
+void GlFramebuffer::readInto(Image& out) {
+  if (multisampled_.fbo != 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.fbo);
+  const std::size_t row = static_cast<std::size_t>(width_) * 4U;
+  scratch_.resize(row * static_cast<std::size_t>(height_));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  // RGBA is the fast readback path (0.16 ms at 720p, rendering-stack.md 2.2).
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+  out.width = width_;
+  out.height = height_;
+  out.rgba.resize(scratch_.size());
+  for (int y = 0; y < height_; ++y) {  // GL rows run bottom-up; Image rows top-down
+    std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row,
+                scratch_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+  }
+}
+
+}  // namespace scorpius::render

@@ -1,0 +1,34 @@
+#pragma once
+// Turns a DrawList into unlit vertex ranges: discs, cones and polygons become triangle fans,
+// lines keep their pixel width as GL wide lines, text becomes glyph quads. World-space text is
+// placed upright at its projected point, so labels stay legible from every camera.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "render/camera.h"
+#include "render/draw_list.h"
+#include "render/font_atlas.h"
+#include "render/vertex_batch.h"
+
+namespace scorpius::render {
+
+// World overlays are lifted this far above their points so ground primitives do not fight
+// with the grass in the depth test; 1 cm is 20x the depth resolution at 30 m (24-bit, near 0.1).
+inline constexpr float kOverlayLift_m = 0.01f;
+
+struct Viewport {
+  int width = 0;
+  int height = 0;
+};
+
+// Projects a world point to pixels (top-left origin); nullopt when behind the camera.
+std::optional<Eigen::Vector2f> projectToScreen(const CameraView& camera, const Viewport& viewport,
+                                               const Eigen::Vector3f& world);
+
+// Appends every command of `list`, in ascending layer order (stable), to `batch`.
+void tessellateOverlays(const DrawList& list, const CameraView& camera, const Viewport& viewport,
+                        FontAtlas& fonts, VertexBatch& batch);
+
+}  // namespace scorpius::render

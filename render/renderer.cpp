@@ -1,0 +1,203 @@
+#include "render/renderer.h"
+
+#include <string>
+#include <vector>
+
+#include "render/field_mesh.h"
+#include "render/font_atlas.h"
+#include "render/gl_context.h"
+#include "render/gl_framebuffer.h"
+#include "render/gl_program.h"
+#include "render/mesh_library.h"
+#include "render/osmesa_context.h"
+#include "render/overlay_tessellator.h"
+#include "render/palette.h"
+#include "render/scene_instances.h"
+#include "render/scene_labels.h"
+#include "render/vertex_batch.h"
+
+namespace scorpius::render {
+namespace {
+
+constexpr int kContextSize_px = 16;  // the context's own framebuffer is never drawn into
+
+bool sameField(const FieldGeometry& a, const FieldGeometry& b) {
+  return a.length_m == b.length_m && a.width_m == b.width_m && a.goalWidth_m == b.goalWidth_m &&
+         a.goalDepth_m == b.goalDepth_m && a.goalHeight_m == b.goalHeight_m &&
+         a.penaltyLength_m == b.penaltyLength_m && a.penaltyWidth_m == b.penaltyWidth_m &&
+         a.centreCircleRadius_m == b.centreCircleRadius_m && a.lineWidth_m == b.lineWidth_m;
+}
+
+Status checkSide(const char* name, int value) {
+  if (value >= 1 && value <= kMaxImageSize_px) return Ok{};
+  return Error{std::string("render: ") + name + " " + std::to_string(value) + " px is not in 1.." +
+               std::to_string(kMaxImageSize_px)};
+}
+
+// Pixels (top-left origin) to clip space, for Space::Screen ranges.
+Eigen::Matrix4f screenProjection(int width, int height) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m(0, 0) = 2.0f / static_cast<float>(width);
+  m(0, 3) = -1.0f;
+  m(1, 1) = -2.0f / static_cast<float>(height);
+  m(1, 3) = 1.0f;
+  return m;
+}
+
+}  // namespace
+
+struct Renderer::Gpu {
+  Gpu(std::unique_ptr<GlContext> c, GlProgram l, GlProgram u, MeshLibrary m,
+      std::unique_ptr<FontAtlas> f, GlFramebuffer fb)
+      : context(std::move(c)),
+        lit(std::move(l)),
+        unlit(std::move(u)),
+        meshes(std::move(m)),
+        fonts(std::move(f)),
+        framebuffer(std::move(fb)) {}
+  std::unique_ptr<GlContext> context;
+  GlProgram lit, unlit;
+  MeshLibrary meshes;
+  std::unique_ptr<FontAtlas> fonts;
+  GlFramebuffer framebuffer;
+  FieldGeometry builtField;
+  bool fieldBuilt = false;
+  VertexBatch grass, markings, nets, overlays, labels;
+  VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream;
+  std::vector<MeshInstance> instances;
+
+  void rebuildField(const FieldGeometry& field);
+  void drawLit(const CameraView& camera);
+  void drawUnlit(VertexStream& stream, const VertexBatch& batch, Space space,
+                 const Eigen::Matrix4f& mvp);
+};
+
+void Renderer::Gpu::rebuildField(const FieldGeometry& field) {
+  grass.clear();
+  markings.clear();
+  nets.clear();
+  appendGrass(field, grass);
+  appendMarkings(field, markings);
+  appendNets(field, nets);
+  grassStream.upload(grass);
+  markingsStream.upload(markings);
+  netsStream.upload(nets);
+  builtField = field;
+  fieldBuilt = true;
+}
+
+void Renderer::Gpu::drawLit(const CameraView& camera) {
+  glUseProgram(lit.id());
+  const GLint mvpAt = lit.uniform("u_mvp"), normalAt = lit.uniform("u_normal");
+  const GLint colourAt = lit.uniform("u_colour");
+  const Eigen::Matrix4f vp = camera.viewProjection();
+  for (const MeshInstance& instance : instances) {
+    const Eigen::Matrix4f mvp = vp * instance.world;
+    const Eigen::Matrix3f normal = instance.world.block<3, 3>(0, 0).inverse().transpose();
+    glUniformMatrix4fv(mvpAt, 1, GL_FALSE, mvp.data());
+    glUniformMatrix3fv(normalAt, 1, GL_FALSE, normal.data());
+    glUniform4f(colourAt, instance.colour.r, instance.colour.g, instance.colour.b,
+                instance.colour.a);
+    meshes.draw(instance.model);
+  }
+}
+
+void Renderer::Gpu::drawUnlit(VertexStream& stream, const VertexBatch& batch, Space space,
+                              const Eigen::Matrix4f& mvp) {
+  glUseProgram(unlit.id());
+  stream.draw(batch, space, unlit.uniform("u_mvp"), unlit.uniform("u_textured"), mvp);
+}
+
+Status validateRenderOptions(const RenderOptions& options) {
+  if (auto ok = checkSide("width", options.width); !ok) return ok;
+  if (auto ok = checkSide("height", options.height); !ok) return ok;
+  return Ok{};
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const RenderOptions& options) {
+  if (auto valid = validateRenderOptions(options); !valid) return valid.error();
+  auto fonts = FontAtlas::create(options.fontDir);  // before GL: a missing file fails fast
+  if (!fonts) return fonts.error();
+  auto context = createOsMesaContext(kContextSize_px, kContextSize_px);
+  if (!context) return context.error();
+  auto lit = buildLitProgram();
+  if (!lit) return lit.error();
+  auto unlit = buildUnlitProgram();
+  if (!unlit) return unlit.error();
+  auto meshes = MeshLibrary::load(options.assetDir);
+  if (!meshes) return meshes.error();
+  auto framebuffer = GlFramebuffer::create(options.width, options.height, options.msaa);
+  if (!framebuffer) return framebuffer.error();
+  auto gpu = std::make_unique<Gpu>(std::move(*context), std::move(*lit), std::move(*unlit),
+                                   std::move(*meshes), std::move(*fonts), std::move(*framebuffer));
+  glUseProgram(gpu->unlit.id());
+  glUniform1i(gpu->unlit.uniform("u_atlas"), 0);
+  return std::unique_ptr<Renderer>(new Renderer(options, std::move(gpu)));
+}
+
+Renderer::Renderer(RenderOptions options, std::unique_ptr<Gpu> gpu)
+    : options_(std::move(options)), gpu_(std::move(gpu)) {}
+
+Renderer::~Renderer() {
+  if (gpu_ && gpu_->context) gpu_->context->makeCurrent();  // GL objects die in this context
+}
+
+Result<Image> Renderer::render(const Frame& frame, const DrawList& overlays) {
+  Image image;
+  if (auto ok = renderInto(frame, overlays, image); !ok) return ok.error();
+  return image;
+}
+
+Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image& out) {
+  Gpu& g = *gpu_;
+  if (!g.context->makeCurrent()) return Error{"render: cannot make the GL context current"};
+  if (!g.fieldBuilt || !sameField(g.builtField, frame.field)) g.rebuildField(frame.field);
+  const Viewport viewport{options_.width, options_.height};
+  const CameraView camera = makeCamera(options_.camera, frame, viewport.width, viewport.height);
+  const Eigen::Matrix4f vp = camera.viewProjection();
+  const Eigen::Matrix4f screen = screenProjection(viewport.width, viewport.height);
+
+  g.instances.clear();
+  appendGoalFrames(frame.field, g.instances);
+  appendBall(frame, camera, g.instances);
+  appendPlayers(frame, g.instances);
+  DrawList labels;
+  appendPlayerNumbers(frame, camera, viewport, labels);
+  appendHud(frame, viewport, *g.fonts, labels);
+  g.overlays.clear();
+  g.labels.clear();
+  tessellateOverlays(overlays, camera, viewport, *g.fonts, g.overlays);
+  tessellateOverlays(labels, camera, viewport, *g.fonts, g.labels);
+  g.overlayStream.upload(g.overlays);
+  g.labelStream.upload(g.labels);
+
+  g.framebuffer.bindForDrawing();
+  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  g.drawUnlit(g.grassStream, g.grass, Space::World, vp);
+  glDisable(GL_DEPTH_TEST);  // markings lie on the grass: nothing else is drawn yet
+  g.drawUnlit(g.markingsStream, g.markings, Space::World, vp);
+  glEnable(GL_DEPTH_TEST);
+  g.drawLit(camera);
+  // Translucent things test depth but do not write it, so they never hide each other.
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  g.drawUnlit(g.netsStream, g.nets, Space::World, vp);
+  g.drawUnlit(g.overlayStream, g.overlays, Space::World, vp);
+  glDisable(GL_DEPTH_TEST);
+  g.drawUnlit(g.labelStream, g.labels, Space::Screen, screen);
+  g.drawUnlit(g.overlayStream, g.overlays, Space::Screen, screen);
+  glDepthMask(GL_TRUE);
+  g.framebuffer.readInto(out);
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) return Error{"render: GL error 0x" + std::to_string(error)};
+  return Ok{};
+}
+
+}  // namespace scorpius::render

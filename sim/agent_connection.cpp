@@ -1,0 +1,220 @@
+// In-process and TCP agent connections (agent_connection.h).
+
+#include "sim/agent_connection.h"
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+namespace scorpius::sim {
+
+void Doorbell::ring() {
+  {
+    std::lock_guard lock(mutex_);
+    ++count_;
+  }
+  cv_.notify_all();
+}
+
+std::uint64_t Doorbell::waitFor(std::uint64_t seen, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  cv_.wait_for(lock, timeout, [&] { return count_ != seen; });
+  return count_;
+}
+
+std::uint64_t Doorbell::count() {
+  std::lock_guard lock(mutex_);
+  return count_;
+}
+
+namespace {
+
+// The queues shared by both ends of an in-process connection.
+struct Channel {
+  std::mutex mutex;
+  std::condition_variable toAgentReady;
+  std::deque<std::string> toServer, toAgent;
+  bool agentClosed = false, serverClosed = false;
+  std::string reason;
+  std::shared_ptr<Doorbell> doorbell;
+  std::size_t maxMessageBytes = 0;
+};
+
+class InProcessPort final : public protocol::AgentPort {
+ public:
+  explicit InProcessPort(std::shared_ptr<Channel> c) : c_(std::move(c)) {}
+  ~InProcessPort() override { close(); }
+
+  Status send(std::string_view effectors) override {
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->serverClosed)
+        return Error{"in-process agent port: closed by the server: " + c_->reason};
+      if (c_->agentClosed) return Error{"in-process agent port: closed"};
+      c_->toServer.emplace_back(effectors);
+    }
+    c_->doorbell->ring();
+    return Ok{};
+  }
+
+  Result<std::optional<std::string>> receive(std::chrono::milliseconds timeout) override {
+    std::unique_lock lock(c_->mutex);
+    if (timeout.count() > 0) {  // a zero timeout only looks: no futex call
+      c_->toAgentReady.wait_for(lock, timeout,
+                                [&] { return !c_->toAgent.empty() || c_->serverClosed; });
+    }
+    if (!c_->toAgent.empty()) {
+      std::string m = std::move(c_->toAgent.front());
+      c_->toAgent.pop_front();
+      return std::optional<std::string>(std::move(m));
+    }
+    if (c_->serverClosed)
+      return Error{"in-process agent port: closed by the server: " + c_->reason};
+    return std::optional<std::string>();
+  }
+
+  void close() override {
+    {
+      std::lock_guard lock(c_->mutex);
+      c_->agentClosed = true;
+    }
+    c_->doorbell->ring();
+  }
+
+ private:
+  std::shared_ptr<Channel> c_;
+};
+
+class InProcessConnection final : public AgentConnection {
+ public:
+  InProcessConnection(std::shared_ptr<Channel> c, int id) : c_(std::move(c)), id_(id) {}
+  ~InProcessConnection() override { close("server shut down"); }
+
+  bool poll(std::deque<std::string>& inbox) override {
+    std::lock_guard lock(c_->mutex);
+    while (!c_->toServer.empty()) {
+      inbox.push_back(std::move(c_->toServer.front()));
+      c_->toServer.pop_front();
+    }
+    if (c_->agentClosed) closeReason_ = "the agent closed its port";
+    return !c_->agentClosed && !c_->serverClosed;
+  }
+  bool deliver(const std::string& message) override {
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->agentClosed || c_->serverClosed) return false;
+      c_->toAgent.push_back(message);
+    }
+    c_->toAgentReady.notify_all();
+    return true;
+  }
+  void close(const std::string& reason) override {
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->serverClosed) return;
+      c_->serverClosed = true;
+      c_->reason = reason;
+    }
+    closeReason_ = reason;
+    c_->toAgentReady.notify_all();
+  }
+  std::string describe() const override { return "in-process #" + std::to_string(id_); }
+
+ private:
+  std::shared_ptr<Channel> c_;
+  int id_;
+};
+
+class TcpConnection final : public AgentConnection {
+ public:
+  TcpConnection(int fd, std::string peer, std::size_t maxBytes)
+      : fd_(fd), peer_(std::move(peer)), frames_(maxBytes, "tcp " + peer_) {}
+  ~TcpConnection() override { close("server shut down"); }
+
+  bool poll(std::deque<std::string>& inbox) override {
+    if (fd_ < 0) return false;
+    char buf[16384];
+    for (;;) {
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+      if (n > 0) {
+        if (auto st = frames_.feed({buf, static_cast<std::size_t>(n)}); !st) {
+          closeReason_ = st.error().message;  // the assembler fails only on an oversized length
+          oversized_ = true;
+          return false;
+        }
+        continue;
+      }
+      if (n == 0) {
+        closeReason_ = "the peer closed the connection";
+        return false;
+      }
+      if (errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) break;
+      closeReason_ = "recv failed";
+      return false;
+    }
+    std::string payload;
+    while (frames_.pop(payload)) inbox.push_back(std::move(payload));
+    return flush();
+  }
+
+  bool deliver(const std::string& message) override {
+    if (fd_ < 0) return false;
+    (void)protocol::appendFrame(pending_, message);
+    if (pending_.size() > kMaxPendingBytes) {
+      closeReason_ = "the agent does not read its perceptors";
+      return false;
+    }
+    return flush();
+  }
+
+  void close(const std::string& reason) override {
+    if (fd_ < 0) return;
+    ::close(fd_);
+    fd_ = -1;
+    if (closeReason_.empty()) closeReason_ = reason;
+  }
+  std::string describe() const override { return "tcp " + peer_; }
+  int socket() const override { return fd_; }
+
+ private:
+  static constexpr std::size_t kMaxPendingBytes = 1 << 20;
+
+  bool flush() {
+    while (!pending_.empty()) {
+      const ssize_t n = ::send(fd_, pending_.data(), pending_.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+      if (n > 0) {
+        pending_.erase(0, static_cast<std::size_t>(n));
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
+      closeReason_ = "send failed";
+      return false;
+    }
+    return true;
+  }
+
+  int fd_;
+  std::string peer_;
+  protocol::FrameAssembler frames_;
+  std::string pending_;
+};
+
+}  // namespace
+
+InProcessPair makeInProcessPair(std::shared_ptr<Doorbell> doorbell, int id,
+                                std::size_t maxMessageBytes) {
+  auto c = std::make_shared<Channel>();
+  c->doorbell = std::move(doorbell);
+  c->maxMessageBytes = maxMessageBytes;
+  return {std::make_unique<InProcessConnection>(c, id), std::make_unique<InProcessPort>(c)};
+}
+
+std::unique_ptr<AgentConnection> makeTcpConnection(int fd, std::string peer,
+                                                   std::size_t maxMessageBytes) {
+  return std::make_unique<TcpConnection>(fd, std::move(peer), maxMessageBytes);
+}
+
+}  // namespace scorpius::sim

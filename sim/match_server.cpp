@@ -1,0 +1,253 @@
+// The agent gateway (match_server.h).
+
+#include "sim/match_server.h"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "protocol/sexpr.h"
+
+namespace scorpius::sim {
+namespace {
+
+constexpr auto hasSyn = [](const auto& message) { return message.syn; };
+
+}  // namespace
+
+MatchServer::MatchServer(SimParams params, std::uint64_t seed, MatchServerConfig config)
+    : params_(std::move(params)),
+      state_(makeSimState(params_, seed)),
+      config_(std::move(config)),
+      doorbell_(std::make_shared<Doorbell>()) {}
+
+MatchServer::~MatchServer() {
+  if (listenFd_ >= 0) ::close(listenFd_);
+}
+
+void MatchServer::say(const std::string& line) const {
+  const std::string full = "sim: cycle " + std::to_string(state_.cycle) + ": " + line;
+  if (config_.log) {
+    config_.log(full);
+  } else {
+    std::cerr << full << '\n';
+  }
+}
+
+std::unique_ptr<protocol::AgentPort> MatchServer::connectInProcess() {
+  auto pair = makeInProcessPair(doorbell_, nextInProcessId_++,
+                                static_cast<std::size_t>(params_.maxMessageBytes));
+  peers_.push_back({std::move(pair.server), addAgent(state_), {}, {}, 0, true});
+  return std::move(pair.agent);
+}
+
+Status MatchServer::listen(const std::string& host, std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return Error{"agent gateway: socket() failed"};
+  const int one = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(port);
+  if (::inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
+    ::close(fd);
+    return Error{"agent gateway: " + host + ": not an IPv4 address"};
+  }
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 32) != 0) {
+    ::close(fd);
+    return Error{"agent gateway: " + host + ":" + std::to_string(port) + ": cannot listen"};
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+  socklen_t len = sizeof addr;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  tcpPort_ = ntohs(addr.sin_port);
+  listenFd_ = fd;
+  return Ok{};
+}
+
+void MatchServer::acceptTcp() {
+  if (listenFd_ < 0) return;
+  for (;;) {
+    sockaddr_in peer{};
+    socklen_t len = sizeof peer;
+    const int fd = ::accept(listenFd_, reinterpret_cast<sockaddr*>(&peer), &len);
+    if (fd < 0) return;
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+    const int one = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    char ip[INET_ADDRSTRLEN] = {};
+    ::inet_ntop(AF_INET, &peer.sin_addr, ip, sizeof ip);
+    const std::string name = std::string(ip) + ":" + std::to_string(ntohs(peer.sin_port));
+    peers_.push_back(
+        {makeTcpConnection(fd, name, static_cast<std::size_t>(params_.maxMessageBytes)),
+         addAgent(state_),
+         {},
+         {},
+         0,
+         true});
+    say("agent connected: tcp " + name);
+  }
+}
+
+void MatchServer::drop(Peer& peer, const std::string& why) {
+  if (!peer.alive) return;
+  say("agent " + peer.conn->describe() + " disconnected: " + why);
+  peer.conn->close(why);
+  peer.alive = false;
+  removeAgent(state_, peer.slot);
+}
+
+void MatchServer::pollPeers() {
+  acceptTcp();
+  for (auto& peer : peers_) {
+    if (!peer.alive) continue;
+    const bool open = peer.conn->poll(peer.raw);
+    parseArrived(peer);
+    if (!peer.alive) continue;
+    if (!open) {
+      const std::string why = peer.conn->closeReason();
+      if (peer.conn->oversized()) ++state_.warnings.oversizedMessage;
+      drop(peer, why.empty() ? "connection closed" : why);
+    } else if (peer.inbox.size() > config_.maxQueuedMessages) {
+      ++state_.warnings.malformedMessage;
+      drop(peer,
+           "flood: more than " + std::to_string(config_.maxQueuedMessages) + " messages queued");
+    }
+  }
+}
+
+bool MatchServer::allSynced() const {
+  for (const auto& peer : peers_) {
+    if (!peer.alive) continue;
+    if (std::none_of(peer.inbox.begin(), peer.inbox.end(), hasSyn)) return false;
+  }
+  return true;
+}
+
+void MatchServer::waitForSync() {
+  const auto deadline = std::chrono::steady_clock::now() + config_.syncTimeout;
+  for (;;) {
+    const std::uint64_t seen = doorbell_->count();
+    pollPeers();
+    if (allSynced()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) break;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
+    std::vector<pollfd> fds;
+    if (listenFd_ >= 0) fds.push_back({listenFd_, POLLIN, 0});
+    for (const auto& peer : peers_) {
+      if (peer.alive && peer.conn->socket() >= 0) fds.push_back({peer.conn->socket(), POLLIN, 0});
+    }
+    if (fds.empty()) {
+      doorbell_->waitFor(seen, std::max(left, std::chrono::milliseconds(1)));
+    } else {  // sockets and in-process agents together: poll in short slices
+      ::poll(fds.data(), fds.size(), static_cast<int>(std::min<long>(left.count() + 1, 2)));
+    }
+  }
+  for (auto& peer : peers_) {
+    if (!peer.alive || std::any_of(peer.inbox.begin(), peer.inbox.end(), hasSyn)) continue;
+    ++state_.warnings.syncTimeout;
+    if (++peer.missedSyncs >= config_.maxMissedSyncs) {
+      drop(peer, "no (syn) for " + std::to_string(peer.missedSyncs) + " cycles");
+    }
+  }
+}
+
+void MatchServer::parseArrived(Peer& peer) {
+  while (peer.alive && !peer.raw.empty()) {
+    std::string message = std::move(peer.raw.front());
+    peer.raw.pop_front();
+    if (message.size() > static_cast<std::size_t>(params_.maxMessageBytes)) {
+      ++state_.warnings.oversizedMessage;
+      drop(peer, "message of " + std::to_string(message.size()) + " bytes exceeds " +
+                     std::to_string(params_.maxMessageBytes));
+      return;
+    }
+    const std::string source = peer.conn->describe() + " message";
+    auto parsed = protocol::parseEffectors(message, source);
+    if (!parsed) {
+      if (protocol::parseSExpr(message).ok()) {  // well-formed, but not our effectors
+        if (state_.warnings.unknownEffector++ == 0) say(parsed.error().message);
+        continue;
+      }
+      ++state_.warnings.malformedMessage;
+      drop(peer, parsed.error().message);
+      return;
+    }
+    Parsed p{std::move(parsed.value()), false};
+    p.syn = std::any_of(p.effectors.begin(), p.effectors.end(), [](const protocol::Effector& e) {
+      return std::holds_alternative<protocol::SynCommand>(e);
+    });
+    peer.inbox.push_back(std::move(p));
+  }
+}
+
+void MatchServer::takeMessages(Peer& peer, AgentCommand& out) {
+  while (!peer.inbox.empty()) {
+    Parsed m = std::move(peer.inbox.front());
+    peer.inbox.pop_front();
+    for (auto& e : m.effectors) out.effectors.push_back(std::move(e));
+    if (m.syn && config_.syncMode) {
+      peer.missedSyncs = 0;
+      return;
+    }
+  }
+}
+
+std::vector<AgentCommand> MatchServer::takeCommands() {
+  std::vector<AgentCommand> commands;
+  for (auto& peer : peers_) {
+    if (!peer.alive) continue;
+    AgentCommand c{peer.slot, {}};
+    takeMessages(peer, c);
+    if (!c.effectors.empty()) commands.push_back(std::move(c));
+  }
+  return commands;
+}
+
+void MatchServer::deliver(const StepEvents& events) {
+  std::vector<Peer*> bySlot(state_.agents.size(), nullptr);
+  for (auto& peer : peers_) {
+    if (peer.alive) bySlot[peer.slot] = &peer;
+  }
+  for (const auto& ap : events.percepts) {
+    Peer* peer = ap.agent < bySlot.size() ? bySlot[ap.agent] : nullptr;
+    if (!peer) continue;
+    scratch_.clear();
+    protocol::appendPercept(scratch_, ap.percept);
+    if (!peer->conn->deliver(scratch_)) drop(*peer, peer->conn->closeReason());
+  }
+}
+
+StepEvents MatchServer::runCycle() {
+  if (config_.syncMode) {
+    waitForSync();
+  } else {
+    pollPeers();
+  }
+  const auto commands = takeCommands();
+  StepEvents events = step(params_, state_, commands);
+  deliver(events);
+  for (const auto& e : events.events) {
+    if (e.kind == EventKind::AgentRefused) {
+      say("init refused for slot " + std::to_string(e.agent) + " (team full, taken or third team)");
+    }
+  }
+  peers_.erase(std::remove_if(peers_.begin(), peers_.end(), [](const Peer& p) { return !p.alive; }),
+               peers_.end());
+  return events;
+}
+
+std::size_t MatchServer::connectedAgents() const {
+  return static_cast<std::size_t>(
+      std::count_if(peers_.begin(), peers_.end(), [](const Peer& p) { return p.alive; }));
+}
+
+}  // namespace scorpius::sim

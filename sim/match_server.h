@@ -1,0 +1,89 @@
+#pragma once
+// MatchServer: the embedded server's agent gateway. It owns the SimParams and SimState, accepts
+// agents in-process (connectInProcess) and over TCP (listen, default 127.0.0.1:3100, 4-byte
+// framing), and runs one cycle per runCycle(): collect effectors (in sync mode wait until every
+// connected agent sent (syn), or the timeout), step(), send each agent its perceptor message.
+// Bad input is counted in SimState::warnings and logged once per agent; a malformed or
+// oversized message, a flood or repeated sync timeouts disconnect that agent, never the match.
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "protocol/agent_port.h"
+#include "sim/agent_connection.h"
+#include "sim/sim_state.h"
+
+namespace scorpius::sim {
+
+struct MatchServerConfig {
+  bool syncMode = true;  // wait for (syn) from every agent (AgentSyncEffector)
+  std::chrono::milliseconds syncTimeout{1000};  // per cycle, wall clock (gateway only)
+  int maxMissedSyncs = 3;                       // consecutive timeouts before an agent is dropped
+  std::size_t maxQueuedMessages = 64;           // more unprocessed messages than this is a flood
+  std::function<void(const std::string&)> log;  // one line per event; default: stderr
+};
+
+class MatchServer {
+ public:
+  MatchServer(SimParams params, std::uint64_t seed, MatchServerConfig config = {});
+  ~MatchServer();
+  MatchServer(const MatchServer&) = delete;
+  MatchServer& operator=(const MatchServer&) = delete;
+
+  // A new agent connected without a socket; the port is the agent's end.
+  std::unique_ptr<protocol::AgentPort> connectInProcess();
+  // Starts accepting TCP agents. Port 0 picks a free port (see tcpPort()).
+  Status listen(const std::string& host = "127.0.0.1", std::uint16_t port = 3100);
+  [[nodiscard]] std::uint16_t tcpPort() const { return tcpPort_; }
+
+  // One cycle. The events of the step are returned (percepts already delivered).
+  StepEvents runCycle();
+
+  // Applies a command between cycles (trainer/monitor commands use this).
+  SimState& mutableState() { return state_; }
+  [[nodiscard]] const SimState& state() const { return state_; }
+  [[nodiscard]] const SimParams& params() const { return params_; }
+  [[nodiscard]] std::size_t connectedAgents() const;
+
+ private:
+  struct Parsed {  // one effector message, parsed when it arrived
+    std::vector<protocol::Effector> effectors;
+    bool syn = false;
+  };
+  struct Peer {
+    std::unique_ptr<AgentConnection> conn;
+    AgentSlot slot = 0;
+    std::deque<std::string> raw;  // arrived, not yet parsed
+    std::deque<Parsed> inbox;
+    int missedSyncs = 0;
+    bool alive = true;
+  };
+
+  void acceptTcp();
+  void pollPeers();
+  bool allSynced() const;
+  void waitForSync();
+  std::vector<AgentCommand> takeCommands();
+  void parseArrived(Peer& peer);
+  void takeMessages(Peer& peer, AgentCommand& out);
+  void drop(Peer& peer, const std::string& why);
+  void deliver(const StepEvents& events);
+  void say(const std::string& line) const;
+
+  SimParams params_;
+  SimState state_;
+  MatchServerConfig config_;
+  std::shared_ptr<Doorbell> doorbell_;
+  std::vector<Peer> peers_;
+  int listenFd_ = -1;
+  std::uint16_t tcpPort_ = 0;
+  int nextInProcessId_ = 1;
+  std::string scratch_;
+};
+
+}  // namespace scorpius::sim

@@ -1,0 +1,95 @@
+// StrategyEngine: the paper's four rules (section IV, Fig. 8), switching as the ball crosses
+// the sections, and ball ownership (section IV.B) shifting the strategy.
+
+#include "agent/fuzzy/strategy_engine.h"
+
+#include <gtest/gtest.h>
+
+#include "fuzzy_test_paths.h"
+
+namespace scorpius::agent {
+namespace {
+
+constexpr double kCentroidTol = 0.01;
+
+class StrategyTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Result<StrategyEngine> e = StrategyEngine::load(test::assetPath("fuzzy/strategy.fll"));
+    ASSERT_TRUE(e.ok()) << e.error().message;
+    engine_.emplace(std::move(e).value());
+  }
+  std::optional<StrategyEngine> engine_;
+};
+
+TEST_F(StrategyTest, EachSectionGivesItsRulesStrategy) {
+  const std::array<double, 4> centres{-12.0, -4.0, 4.0, 12.0};  // Sec1..Sec4
+  for (std::size_t k = 0; k < 4; ++k) {
+    const StrategyDecision d = engine_->infer(centres[k], BallOwnership::Unknown);
+    EXPECT_EQ(d.strategy, static_cast<Strategy>(k)) << centres[k];
+    EXPECT_NEAR(d.value, static_cast<double>(k), kCentroidTol);
+    for (std::size_t j = 0; j < 4; ++j) EXPECT_DOUBLE_EQ(d.memberships[j], j == k ? 1.0 : 0.0);
+  }
+  EXPECT_EQ(engine_->infer(-12.0, BallOwnership::Unknown).strategy, Strategy::Danger);
+}
+
+TEST_F(StrategyTest, SwitchesExactlyAtTheSectionBoundaries) {
+  std::vector<double> switches;
+  Strategy last = engine_->infer(-15.0, BallOwnership::Unknown).strategy;
+  EXPECT_EQ(last, Strategy::Danger);
+  for (int i = 1; i <= 3000; ++i) {
+    const double x = -15.0 + 0.01 * i;
+    const Strategy s = engine_->infer(x, BallOwnership::Unknown).strategy;
+    ASSERT_GE(static_cast<int>(s), static_cast<int>(last)) << "strategy went back at " << x;
+    if (s != last) switches.push_back(x);
+    last = s;
+  }
+  ASSERT_EQ(switches.size(), 3U);
+  EXPECT_NEAR(switches[0], -7.5, 0.05);
+  EXPECT_NEAR(switches[1], 0.0, 0.05);
+  EXPECT_NEAR(switches[2], 7.5, 0.05);
+  EXPECT_EQ(last, Strategy::GoodToGoal);
+}
+
+TEST_F(StrategyTest, AtABoundaryBothNeighboursHalfActive) {
+  const StrategyDecision d = engine_->infer(-7.5, BallOwnership::Unknown);
+  EXPECT_NEAR(d.memberships[0], 0.5, 1e-12);
+  EXPECT_NEAR(d.memberships[1], 0.5, 1e-12);
+  EXPECT_NEAR(d.value, 0.5, kCentroidTol);
+}
+
+TEST_F(StrategyTest, OwnershipShiftsTheStrategy) {
+  EXPECT_EQ(static_cast<int>(BallOwnership::Ours), 1);
+  EXPECT_EQ(static_cast<int>(BallOwnership::Theirs), 0);
+  EXPECT_EQ(static_cast<int>(BallOwnership::Unknown), -1);
+  // x = -6 is in Sec2; their ball (-3 m) is seen at -9: fully Sec1, Danger.
+  EXPECT_EQ(engine_->infer(-6.0, BallOwnership::Unknown).strategy, Strategy::Careful);
+  EXPECT_EQ(engine_->infer(-6.0, BallOwnership::Theirs).strategy, Strategy::Danger);
+  EXPECT_EQ(engine_->infer(-6.0, BallOwnership::Ours).strategy, Strategy::Careful);
+  // x = 6.5: Sec3; our ball (+2 m) is seen at 8.5: Sec4 (8.5 - 6) / 3 = 0.833, GoodToGoal.
+  EXPECT_EQ(engine_->infer(6.5, BallOwnership::Unknown).strategy, Strategy::Attack);
+  const StrategyDecision ours = engine_->infer(6.5, BallOwnership::Ours);
+  EXPECT_EQ(ours.strategy, Strategy::GoodToGoal);
+  EXPECT_DOUBLE_EQ(ours.shiftedBallX_m, 8.5);
+  EXPECT_NEAR(ours.memberships[3], 2.5 / 3.0, 1e-12);
+  // For every ball position: theirs <= unknown <= ours.
+  for (double x = -15.0; x <= 15.0; x += 0.25) {
+    const double theirs = engine_->infer(x, BallOwnership::Theirs).value;
+    const double unknown = engine_->infer(x, BallOwnership::Unknown).value;
+    const double oursV = engine_->infer(x, BallOwnership::Ours).value;
+    EXPECT_LE(theirs, unknown + 1e-9) << x;
+    EXPECT_LE(unknown, oursV + 1e-9) << x;
+  }
+}
+
+TEST_F(StrategyTest, LookupAgreesWithInference) {
+  for (double x = -15.0; x <= 15.0; x += 0.37) {
+    const StrategyDecision a = engine_->infer(x, BallOwnership::Ours);
+    const StrategyDecision b = engine_->lookup(x, BallOwnership::Ours);
+    EXPECT_NEAR(a.value, b.value, 0.01) << x;
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(a.memberships[k], b.memberships[k], 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace scorpius::agent

@@ -1,0 +1,21 @@
+# Part 1 of the team: ball model, world model, phase-1 decision makers, skills, connection.
+add_library(agent_world_fixtures STATIC fixture_ball_track.cpp)
+target_link_libraries(agent_world_fixtures PUBLIC soccer protocol)
+target_compile_definitions(agent_world_fixtures PRIVATE
+  SCORPIUS_FIXTURE_DIR="${SCORPIUS_FIXTURE_DIR}")
+
+scorpius_test(agent_world_tests
+  SOURCES
+    ball_model_test.cpp
+    decide_scenarios_test.cpp
+    params_and_say_test.cpp
+    localisation_test.cpp
+    skills_test.cpp
+  DEPS agent agent_world_fixtures)
+
+# Skills in the embedded simulation (links sim/, which agent/ itself never does).
+scorpius_test(agent_world_sim_tests
+  SOURCES
+    sim_harness.cpp
+    sim_skills_test.cpp
+  DEPS agent sim)

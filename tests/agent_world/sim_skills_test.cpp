@@ -1,0 +1,156 @@
+// Skills in the embedded simulation (sim/): the agents play through the agent protocol only,
+// and the test compares with the server's truth. Seeded: the same run every time.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+
+#include "agent/decide/can_pass.h"
+#include "agent/decide/shoot_to_goal.h"
+#include "agent/skills/ball_skills.h"
+#include "agent/skills/basic_skills.h"
+#include "agent/skills/find_ball_skill.h"
+#include "agent/skills/kick_to_skill.h"
+#include "tests/agent_world/sim_harness.h"
+
+namespace scorpius::agent {
+namespace {
+
+std::string place(double bx, double by, int unum, double ax, double ay) {
+  std::ostringstream s;
+  s << "(playMode PlayOn)(ball (pos " << bx << ' ' << by << " 0.042)(vel 0 0 0))(agent (team Left)(unum "
+    << unum << ")(pos " << ax << ' ' << ay << " 0.22))";
+  return s.str();
+}
+
+// Shoot: get behind the ball and kick at the best goal target, looking after the ball.
+struct Shooter {
+  const AgentParams* p;
+  KickToSkill skill{"Shoot"};
+  void operator()(const WorldModel& wm, Action& a) {
+    std::vector<SkillTrace> path;
+    findBall(wm, *p, a, path);
+    if (!wm.ball.known() || wm.playMode != PlayMode::PlayOn) {
+      drive(a, Eigen::Vector3d::Zero(), p->body);
+      return;
+    }
+    const auto order = shootOrder(shootToGoal(wm, *p), *p)
+                           .value_or(KickToOrder{wm.theirGoal(), p->body.maxKickForce, 0.0});
+    if (skill.state() == KickToSkill::State::Done) skill.reset();
+    skill.run(wm, order, *p, a, path);
+    if (a.kick && std::getenv("P1DEBUG")) {
+      std::fprintf(stderr, "KICK t%.2f me(%.3f,%.3f) ball(%.3f,%.3f) target(%.2f,%.2f) off%.2f\n", wm.serverTime_s,
+                   wm.me.pos_m.x(), wm.me.pos_m.y(), wm.ballPos().x(), wm.ballPos().y(), order.target_m.x(),
+                   order.target_m.y(), offKickLine(wm, order.target_m) * 57.3);
+    }
+  }
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelError) {
+  SimHarness h(20261213);
+  Shooter shooter{&h.params};
+  SimPlayer& me = h.addPlayer("Scorpius", 9, std::ref(shooter));
+  ASSERT_TRUE(h.cyclesUntilReady(200));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> bx(3.0, 10.0), by(-5.0, 5.0), ang(-3.14159, 3.14159);
+  std::vector<double> selfErr, ballErr;
+  int goals = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const double x = bx(rng), y = by(rng), a = ang(rng);
+    h.trainer(place(x, y, 9, x + 1.5 * std::cos(a), y + 1.5 * std::sin(a)));
+    shooter.skill.reset();
+    const std::size_t before = h.events().size();
+    bool scored = false;
+    for (int c = 0; c < 1000 && !scored; ++c) {
+      h.cycle();
+      for (std::size_t e = before; e < h.events().size(); ++e) {
+        scored = scored || (h.events()[e].kind == sim::EventKind::Goal && h.events()[e].side == Side::Left);
+      }
+      const WorldModel& wm = me.world->model();
+      const sim::AgentBody* truth = h.body(Side::Left, 9);
+      if (std::getenv("P1DEBUG") && trial == std::atoi(std::getenv("P1DEBUG")) && c % 10 == 0 && truth) {
+        std::fprintf(stderr, "c%d t%.2f pm%d me(%.2f,%.2f) true(%.2f,%.2f) ball(%.2f,%.2f,%.2f) true(%.2f,%.2f,%.2f) src%d st%s pan%.1f\n", c, wm.serverTime_s,
+                     int(wm.playMode), wm.me.pos_m.x(), wm.me.pos_m.y(), truth->pos_m.x(), truth->pos_m.y(),
+                     wm.ball.state.pos_m.x(), wm.ball.state.pos_m.y(), wm.ball.state.pos_m.z(),
+                     h.truth().ball.pos_m.x(), h.truth().ball.pos_m.y(), h.truth().ball.pos_m.z(), int(wm.ball.source),
+                     std::string(stateName(shooter.skill.state())).c_str(), wm.me.panWorld_rad * 57.3);
+      }
+      if (c > 10 && truth) selfErr.push_back((wm.me.pos_m - truth->pos_m.head<2>()).norm());
+      if (c > 10 && wm.ball.source == BeliefSource::Seen && wm.serverTime_s - wm.ball.lastSeen_s < 0.07) {
+        ballErr.push_back((wm.ballPos() - h.truth().ball.pos_m.head<2>()).norm());
+      }
+    }
+    goals += scored ? 1 : 0;
+    EXPECT_TRUE(scored) << "trial " << trial << " from ball (" << x << ", " << y << ")";
+    for (int c = 0; c < 10; ++c) h.cycle();  // let the referee settle Goal_Left
+  }
+  EXPECT_EQ(goals, 10);
+  RecordProperty("self_p50_m", std::to_string(percentile(selfErr, 0.5)));
+  RecordProperty("self_p95_m", std::to_string(percentile(selfErr, 0.95)));
+  RecordProperty("ball_p50_m", std::to_string(percentile(ballErr, 0.5)));
+  RecordProperty("ball_p95_m", std::to_string(percentile(ballErr, 0.95)));
+  EXPECT_LT(percentile(selfErr, 0.95), 0.10);
+  EXPECT_LT(percentile(ballErr, 0.95), 0.30);
+  EXPECT_GT(selfErr.size(), 500u);
+  EXPECT_GT(ballErr.size(), 300u);
+}
+
+TEST(SimSkills, ASecurePassArrives) {
+  SimHarness h(99);
+  const AgentParams& p = h.params;
+  KickToSkill passSkill{"Pass"};
+  PassCandidateTrace verdict;
+  bool kicked = false;
+  auto passer = [&](const WorldModel& wm, Action& a) {
+    std::vector<SkillTrace> path;
+    findBall(wm, p, a, path);
+    const PlayerBelief* mate = wm.teammate(7);
+    if (!mate || !wm.ball.known() || wm.playMode != PlayMode::PlayOn || kicked) {
+      drive(a, Eigen::Vector3d::Zero(), p.body);
+      return;
+    }
+    verdict = canPass(wm, *mate, {PassType::Secure, 0.05}, p);
+    if (!verdict.ok) return;
+    PassTrace t;
+    t.candidates.push_back(verdict);
+    t.chosen = 0;
+    passSkill.run(wm, *passOrder(t), p, a, path);
+    kicked = passSkill.state() == KickToSkill::State::WaitKick;
+  };
+  auto receiver = [&](const WorldModel& wm, Action& a) {
+    std::vector<SkillTrace> path;
+    findBall(wm, p, a, path);
+    drive(a, Eigen::Vector3d::Zero(), p.body);
+  };
+  h.addPlayer("Scorpius", 9, passer);
+  h.addPlayer("Scorpius", 7, receiver);
+  ASSERT_TRUE(h.cyclesUntilReady(200));
+  h.trainer(place(0.0, 0.0, 9, -0.6, -0.3) + "(agent (team Left)(unum 7)(pos 7 2 0.22))");
+  double closest = 1e9;
+  for (int c = 0; c < 400; ++c) {
+    h.cycle();
+    if (!kicked) continue;
+    const sim::AgentBody* r = h.body(Side::Left, 7);
+    ASSERT_NE(r, nullptr);
+    closest = std::min(closest, (h.truth().ball.pos_m.head<2>() - r->pos_m.head<2>()).norm());
+  }
+  ASSERT_TRUE(kicked);
+  EXPECT_EQ(verdict.type, PassType::Secure);
+  EXPECT_TRUE(verdict.ok);
+  // The ball reaches the receiver: it touches him (0.22 + 0.042) or stops within his reach.
+  EXPECT_LT(closest, 0.5);
+  RecordProperty("pass_closest_m", std::to_string(closest));
+}
+
+}  // namespace
+}  // namespace scorpius::agent

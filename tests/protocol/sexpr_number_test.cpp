@@ -1,0 +1,111 @@
+// Number atoms in the forms the real server prints (fixtures README section 1.3).
+#include "protocol/sexpr_number.h"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+
+namespace scorpius::protocol {
+namespace {
+
+TEST(SExprNumber, ParsesTheServersForms) {
+  EXPECT_DOUBLE_EQ(*parseDouble("-8.74228e-08"), -8.74228e-08);
+  EXPECT_DOUBLE_EQ(*parseDouble("6.27999"), 6.27999);
+  EXPECT_DOUBLE_EQ(*parseDouble("1"), 1.0);
+  EXPECT_DOUBLE_EQ(*parseDouble("0.04"), 0.04);
+  EXPECT_DOUBLE_EQ(*parseDouble("13.7201"), 13.7201);
+  const double negZero = *parseDouble("-0");
+  EXPECT_EQ(negZero, 0.0);
+  EXPECT_TRUE(std::signbit(negZero));
+  EXPECT_DOUBLE_EQ(*parseDouble("1e+06"), 1e6);
+  EXPECT_DOUBLE_EQ(*parseDouble("2.5E-3"), 2.5e-3);
+}
+
+TEST(SExprNumber, NanAndInfParseSoCallersCanRejectThem) {
+  EXPECT_TRUE(std::isnan(*parseDouble("nan")));
+  EXPECT_TRUE(std::isnan(*parseDouble("-nan")));
+  EXPECT_TRUE(std::isinf(*parseDouble("inf")));
+  EXPECT_TRUE(std::isinf(*parseDouble("-inf")));
+}
+
+TEST(SExprNumber, RejectsNonNumbers) {
+  for (const char* bad :
+       {"", "-", ".", "e5", "1e", "1e+", "1.2.3", "12a", "matLeft", "0x10", "--1", "1 2"}) {
+    EXPECT_FALSE(parseDouble(bad).has_value()) << bad;
+  }
+  EXPECT_FALSE(parseInt("1.5").has_value());
+  EXPECT_FALSE(parseInt("").has_value());
+  EXPECT_EQ(*parseInt("-12"), -12);
+}
+
+// The fast path must agree bit for bit with std::from_chars (correct rounding).
+TEST(SExprNumber, MatchesFromCharsOnRandomGFormattedValues) {
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> mant(-1.0, 1.0);
+  std::uniform_int_distribution<int> exp(-30, 30);
+  for (int i = 0; i < 20000; ++i) {
+    const double v = mant(rng) * std::pow(10.0, exp(rng));
+    for (int digits : {6, 9, 17}) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+      double expected = 0;
+      std::from_chars(buf, buf + std::strlen(buf), expected);
+      const auto got = parseDouble(buf);
+      ASSERT_TRUE(got.has_value()) << buf;
+      ASSERT_EQ(*got, expected) << buf;
+    }
+  }
+}
+
+// parseFloat's float fast path must round like a direct decimal-to-float conversion.
+TEST(SExprNumber, ParseFloatMatchesFromCharsFloat) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> mant(-1.0, 1.0);
+  std::uniform_int_distribution<int> exp(-12, 8);
+  for (int i = 0; i < 20000; ++i) {
+    const double v = mant(rng) * std::pow(10.0, exp(rng));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    float expected = 0;
+    std::from_chars(buf, buf + std::strlen(buf), expected);
+    const auto got = parseFloat(buf);
+    ASSERT_TRUE(got.has_value()) << buf;
+    ASSERT_EQ(*got, expected) << buf;
+  }
+  for (const char* bad : {"", "-", ".", "-.", "1.2.3", "x", "1e"}) {
+    EXPECT_FALSE(parseFloat(bad).has_value()) << bad;
+  }
+  EXPECT_TRUE(std::signbit(*parseFloat("-0")));
+  EXPECT_EQ(*parseFloat("0.0402764"), 0.0402764f);
+  EXPECT_EQ(*parseFloat("-8.74228e-08"), -8.74228e-08f);
+  EXPECT_EQ(*parseFloat(".5"), 0.5f);
+}
+
+TEST(SExprNumber, AppendsLikeOstreamDefaults) {
+  const std::pair<double, const char*> cases[] = {
+      {-8.74228e-08, "-8.74228e-08"},
+      {-0.0, "-0"},
+      {6.279994, "6.27999"},
+      {1.0, "1"},
+      {0.04, "0.04"},
+      {1e6, "1e+06"},
+      {123456.0, "123456"},
+      {0.0402764, "0.0402764"},
+  };
+  for (const auto& [v, text] : cases) {
+    std::string out;
+    appendNumber(out, v);
+    EXPECT_EQ(out, text);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    EXPECT_EQ(out, buf);
+  }
+}
+
+}  // namespace
+}  // namespace scorpius::protocol

@@ -1,0 +1,97 @@
+// Tessellation: each primitive becomes the vertices its meaning demands, in layer order.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "render/overlay_tessellator.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+namespace scorpius::render {
+namespace {
+
+using V = Eigen::Vector3d;
+
+class Tessellation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // Text needs the glyph atlas, which needs a GL context: a small renderer provides one.
+    RenderOptions options = testing::testRenderOptions(CameraKind::TopDown);
+    options.width = 64;
+    options.height = 36;
+    auto created = Renderer::create(options);
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    renderer = std::move(*created);
+    auto atlas = FontAtlas::create(options.fontDir);
+    ASSERT_TRUE(atlas.ok());
+    fonts = std::move(*atlas);
+    camera = makeCamera(CameraKind::TopDown, testing::sphereKickOff(), 1280, 720);
+  }
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<FontAtlas> fonts;
+  CameraView camera;
+  VertexBatch batch;
+};
+
+TEST_F(Tessellation, ConeFanSpansItsAngleAtItsLength) {
+  DrawList list;
+  list.addCone(V(2, 1, 0), std::numbers::pi / 2, 0.3, 5.0, {1, 1, 0, 0.5f});
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  ASSERT_EQ(batch.ranges().size(), 1U);
+  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_TRIANGLE_FAN));
+  const auto& v = batch.vertices();
+  EXPECT_FLOAT_EQ(v[0].x, 2.0f);
+  EXPECT_FLOAT_EQ(v[0].z, kOverlayLift_m);  // ground overlays sit 1 cm above the grass
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const double dx = v[i].x - 2.0, dy = v[i].y - 1.0;
+    EXPECT_NEAR(std::hypot(dx, dy), 5.0, 1e-5);
+    EXPECT_LE(std::abs(std::atan2(dy, dx) - std::numbers::pi / 2), 0.3 + 1e-6);
+  }
+  EXPECT_NEAR(std::atan2(v[1].y - 1.0, v[1].x - 2.0), std::numbers::pi / 2 - 0.3, 1e-6);
+}
+
+TEST_F(Tessellation, LayersDrawInAscendingOrderWithTheirWidths) {
+  DrawList list;
+  list.setLayer(5);
+  list.addLine(V(0, 0, 0), V(1, 0, 0), {1, 0, 0, 1}, 4.0f);
+  list.setLayer(1);
+  list.addDisc(V(0, 0, 0), 2.0, {0, 1, 0, 1}, false, 2.5f);
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  ASSERT_EQ(batch.ranges().size(), 2U);
+  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_LINE_LOOP));  // layer 1 first
+  EXPECT_FLOAT_EQ(batch.ranges()[0].lineWidth_px, 2.5f);
+  EXPECT_EQ(batch.ranges()[1].mode, static_cast<GLenum>(GL_LINES));
+  EXPECT_FLOAT_EQ(batch.ranges()[1].lineWidth_px, 4.0f);
+}
+
+TEST_F(Tessellation, CentredTextIsCentredOnItsAnchor) {
+  DrawList list;
+  list.setSpace(Space::Screen);
+  list.addText(V(400, 300, 0), "Goal", {1, 1, 1, 1}, 20.0f, TextAnchor::Centre);
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  ASSERT_EQ(batch.vertices().size(), 4U * 6U);  // one quad per glyph
+  float minX = 1e9f, maxX = -1e9f, minY = 1e9f, maxY = -1e9f;
+  for (const auto& v : batch.vertices()) {
+    minX = std::min(minX, v.x), maxX = std::max(maxX, v.x);
+    minY = std::min(minY, v.y), maxY = std::max(maxY, v.y);
+  }
+  EXPECT_NEAR((minX + maxX) / 2, 400.0f, 2.0f);
+  EXPECT_NEAR((minY + maxY) / 2, 300.0f, 4.0f);
+  EXPECT_EQ(batch.ranges()[0].space, Space::Screen);
+}
+
+TEST_F(Tessellation, WorldTextIsPlacedAtItsProjectedPoint) {
+  DrawList list;
+  list.addText(V(0, 0, 0), "o", {1, 1, 1, 1}, 14.0f, TextAnchor::Centre);
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  const auto centre = projectToScreen(camera, {1280, 720}, Eigen::Vector3f::Zero());
+  ASSERT_TRUE(centre);
+  ASSERT_FALSE(batch.vertices().empty());
+  EXPECT_NEAR(batch.vertices()[0].x, centre->x(), 8.0f);
+  EXPECT_EQ(batch.ranges()[0].space, Space::Screen);
+}
+
+}  // namespace
+}  // namespace scorpius::render

@@ -1,0 +1,26 @@
+#pragma once
+// Scenes the render tests and the benchmark share: built in code from the rules of the game,
+// so a golden image fails for a renderer change, not for a scene change elsewhere.
+
+#include <filesystem>
+
+#include "render/draw_list.h"
+#include "render/renderer.h"
+#include "soccer/frame.h"
+
+namespace scorpius::render::testing {
+
+// 22 sphere agents at kick-off: 11 per side in a 4-4-2 (goalkeeper, four defenders, four
+// midfielders, two forwards), the ball on the centre spot, KickOff_Left, names and a score.
+Frame sphereKickOff();
+
+// One of every DrawList primitive in both spaces, on several layers and with text anchors.
+DrawList overlaySampler();
+
+// About 250 primitives of the kinds overlays emit (pass cones, areas, lines, labels), for the
+// benchmark; `phase` moves them so no two frames are the same.
+DrawList busyOverlays(const Frame& frame, double phase);
+
+RenderOptions testRenderOptions(CameraKind camera);
+
+}  // namespace scorpius::render::testing
