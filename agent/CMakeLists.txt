@@ -26,3 +26,7 @@ target_sources(agent PRIVATE skills/ball_skills.cpp skills/mark_skill.cpp)
 target_sources(agent PRIVATE skills/find_ball_skill.cpp skills/say_skill.cpp)
 target_sources(agent PRIVATE decide/phase1.cpp)
 target_sources(agent PRIVATE connection/agent_connection.cpp)
+# Part 2 (phase-2 action selection, set plays, goalie, the team runner):
+target_sources(agent PRIVATE play/action_selection.cpp play/set_play.cpp play/goalie.cpp)
+target_sources(agent PRIVATE play/play_assets.cpp play/player_brain.cpp)
+target_sources(agent PRIVATE team/team_config.cpp team/team.cpp)

@@ -7,7 +7,7 @@ function(scorpius_bench name)
     SCORPIUS_FIXTURE_DIR="${SCORPIUS_FIXTURE_DIR}" SCORPIUS_ASSET_DIR="${SCORPIUS_ASSET_DIR}")
 endfunction()
 
-foreach(name render parse sim agent decide)
+foreach(name render parse sim agent decide overlays)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/CMakeLists.txt)
     add_subdirectory(${name})
   endif()

@@ -13,6 +13,13 @@ add_library(monitor STATIC
   cmd_replay.cpp
   cmd_monitor.cpp
   cmd_dump.cpp
+  cmd_serve.cpp
+  sim_setup.cpp
+  match_stats.cpp
+  match_report.cpp
+  embedded_match.cpp
+  progress_bar.cpp
+  cmd_match.cpp
   roboviz_receiver.cpp
   trace_receiver.cpp)
 target_include_directories(monitor PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,5 +15,7 @@ void addCompareCommand(CLI::App& app, ExitCode& exit);
 void addReplayCommand(CLI::App& app, ExitCode& exit);
 void addMonitorCommand(CLI::App& app, ExitCode& exit);
 void addDumpCommand(CLI::App& app, ExitCode& exit);
+void addServeCommand(CLI::App& app, ExitCode& exit);
+void addMatchCommand(CLI::App& app, ExitCode& exit);
 
 }  // namespace scorpius::cli

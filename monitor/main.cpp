@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   scorpius::cli::addReplayCommand(app, exit);
   scorpius::cli::addMonitorCommand(app, exit);
   scorpius::cli::addDumpCommand(app, exit);
+  scorpius::cli::addMatchCommand(app, exit);
+  scorpius::cli::addServeCommand(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

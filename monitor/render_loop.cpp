@@ -53,7 +53,6 @@ Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& o
   FrameSelector selector(options.selection);
   Frame frame;
   render::DrawList drawList;
-  render::Image image;
   while (!stopRequested() && !selector.done()) {
     SourceItem item = source.next();
     if (item.kind == SourceItem::Kind::End) {
@@ -81,8 +80,9 @@ Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& o
     if (selector.consider(frame) == SelectReason::Skipped) continue;
     drawList.clear();
     if (overlays) overlays(frame, drawList);
+    render::Image image = (*sink)->takeSpareImage();  // reuse an encoded frame's storage
     if (Status s = (*renderer)->renderInto(frame, drawList, image); !s) return s.error();
-    if (Status s = (*sink)->submit(image, frameInfo(frame)); !s) return s.error();
+    if (Status s = (*sink)->submit(std::move(image), frameInfo(frame)); !s) return s.error();
     ++summary.framesWritten;
     if (options.stopAtGameOver && frame.game.playMode == PlayMode::GameOver) break;
   }

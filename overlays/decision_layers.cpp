@@ -53,8 +53,9 @@ void drawPasses(const OverlayContext& ctx, const Traces& traces) {
       ctx.out.addCone(ball, std::atan2(d.y(), d.x()), std::max(0.0, c.maxPassError_rad), length,
                       withAlpha(colour, c.ok ? 0.22f : 0.08f));
       ctx.out.addLine(ball, target, withAlpha(colour, c.ok ? 0.95f : 0.5f), c.ok ? 2.0f : 1.0f);
-      ctx.out.addText(target + V3(0, 0.3, 0), passLabel(c), withAlpha(colour, c.ok ? 1.0f : 0.75f),
-                      ctx.px(11), TextAnchor::Bottom, chosen);
+      // Below the receiver: the renderer puts the number disc above it.
+      ctx.out.addText(target - V3(0, 0.45, 0), passLabel(c), withAlpha(colour, 1.0f),
+                      ctx.textPx(11), TextAnchor::Top, chosen);
       if (chosen) {
         ctx.begin(Layer::Passes, Space::World, t->player,
                   "pass-chosen:" + std::to_string(c.receiver.unum));
@@ -84,7 +85,7 @@ void drawDribble(const OverlayContext& ctx, const Traces& traces) {
                               V3(std::cos(d.direction_rad), std::sin(d.direction_rad), 0);
     const std::string label =
         d.ok ? "dribble t1 " + fixed(d.t1_s, 2) : "x " + std::string(refusalName(d.refusal));
-    ctx.out.addText(tip, label, withAlpha(cone, 1.0f), ctx.px(11), TextAnchor::Centre);
+    ctx.out.addText(tip, label, withAlpha(cone, 1.0f), ctx.textPx(11), TextAnchor::Centre);
     ctx.begin(Layer::Dribble, Space::World, t->player, "dribble-opponent");
     for (const PlayerId& id : d.opponentsInCone) {
       if (const auto at = ctx.playerPos(id)) {
@@ -114,7 +115,7 @@ void drawShoot(const OverlayContext& ctx, const Traces& traces) {
       // Targets sit about 0.3 m apart on the goal line: stagger the labels behind it.
       const double out = (target.x() >= 0 ? 1.0 : -1.0) * (0.45 + 0.9 * static_cast<double>(i % 2));
       const std::string dt = (g.dt_s >= 0 ? "+" : "") + fixed(g.dt_s, 2);
-      ctx.out.addText(target + V3(out, 0, 0), dt, colour, ctx.px(chosen ? 13 : 10),
+      ctx.out.addText(target + V3(out, 0, 0), dt, colour, ctx.textPx(chosen ? 13 : 10),
                       TextAnchor::Centre, chosen);
     }
   }

@@ -1,5 +1,6 @@
 #include "overlays/layer.h"
 
+#include <charconv>
 #include <string>
 
 namespace scorpius::overlays {
@@ -25,6 +26,25 @@ Result<LayerSet> parseLayers(std::string_view list) {
     start = comma + 1;
   }
   return set;
+}
+
+Result<FocusSpec> parseFocus(std::string_view text) {
+  FocusSpec spec;
+  std::string_view digits = text;
+  if (!digits.empty() && (digits[0] == 'L' || digits[0] == 'l')) spec.side = Side::Left;
+  if (!digits.empty() && (digits[0] == 'R' || digits[0] == 'r')) spec.side = Side::Right;
+  if (spec.side != Side::Unknown) digits.remove_prefix(1);
+  int unum = 0;
+  const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), unum);
+  if (digits.empty() || res.ec != std::errc() || res.ptr != digits.data() + digits.size() ||
+      unum < 1 || unum > 11) {
+    return Error{
+        "--focus:1: expected a uniform number 1..11, optionally after L or R (\"7\", "
+        "\"R7\"), found '" +
+        std::string(text) + "'"};
+  }
+  spec.unum = unum;
+  return spec;
 }
 
 }  // namespace scorpius::overlays

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "soccer/result.h"
+#include "soccer/side.h"
 
 namespace scorpius::overlays {
 
@@ -70,5 +71,12 @@ class LayerSet {
 
 // "strategy,areas,passes" or "all" or "none"; an unknown name is an error listing valid ones.
 Result<LayerSet> parseLayers(std::string_view list);
+
+// --focus: "7" (either team), "L7" / "R7" (one team). Side Unknown means either team.
+struct FocusSpec {
+  int unum = 0;
+  Side side = Side::Unknown;
+};
+Result<FocusSpec> parseFocus(std::string_view text);
 
 }  // namespace scorpius::overlays

@@ -2,9 +2,11 @@
 // Internal to overlays/: what every layer function needs (inputs, the list being built, the
 // screen scale) and the small helpers they share. Not part of the public API.
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "overlays/build_overlays.h"
@@ -34,6 +36,10 @@ struct OverlayContext {
     return theme[side == Side::Right ? ThemeColour::RightTeam : ThemeColour::LeftTeam];
   }
   [[nodiscard]] float px(double v) const { return static_cast<float>(v * scale); }
+  // Text shrinks less than the layout: below 0.9 of 720 rows it would stop being legible.
+  [[nodiscard]] float textPx(double v) const {
+    return static_cast<float>(v * std::max(scale, 0.9));
+  }
   // Where the frame has the player; nullopt when it does not.
   [[nodiscard]] std::optional<V3> playerPos(PlayerId id) const {
     for (const Player& p : frame.players) {
@@ -55,6 +61,12 @@ inline std::string fixed(double v, int decimals) {
   char text[32];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
   return text;
+}
+
+// DejaVu Sans averages about 0.6 em per character (bold a little more): enough to size panels
+// without the renderer's font metrics, which overlays/ cannot see.
+inline double approxTextWidth(std::string_view text, double size_px) {
+  return 0.62 * size_px * static_cast<double>(text.size());
 }
 
 // Screen rectangle as a convex polygon.

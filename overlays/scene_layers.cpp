@@ -49,7 +49,8 @@ void drawPredictedPath(const OverlayContext& ctx, const DecisionTrace& t) {
     const Eigen::Vector2d n = Eigen::Vector2d(-dir.y(), dir.x()).normalized() * 0.15;
     ctx.out.addLine(ground(p - n), ground(p + n), c, 2.0f);
     if (k % 5 == 0) {
-      ctx.out.addText(ground(p + 2.2 * n), fixed(time, 1) + "s", c, ctx.px(10), TextAnchor::Centre);
+      ctx.out.addText(ground(p + 2.2 * n), fixed(time, 1) + "s", c, ctx.textPx(10),
+                      TextAnchor::Centre);
     }
   }
   ctx.begin(Layer::BallPath, Space::World, t.player, "ballpath-stop");
@@ -57,7 +58,7 @@ void drawPredictedPath(const OverlayContext& ctx, const DecisionTrace& t) {
   const render::Rgba sc = ctx.colour(ThemeColour::BallStop);
   ctx.out.addDisc(stop, 0.14, sc);
   ctx.out.addDisc(stop, 0.24, sc, false, 2.0f);
-  ctx.out.addText(stop + V3(0, -0.3, 0), "stop " + fixed(end_s, 1) + "s", sc, ctx.px(11),
+  ctx.out.addText(stop + V3(0, -0.3, 0), "stop " + fixed(end_s, 1) + "s", sc, ctx.textPx(11),
                   TextAnchor::Top, true);
 }
 
@@ -105,7 +106,7 @@ void drawRoboViz(const OverlayContext& ctx, const RoboVizScene& scene) {
         if (s.points.size() >= 3) ctx.out.addConvexPolyFilled(s.points, c);
         break;
       case RoboVizShapeKind::Annotation:
-        ctx.out.addText(p, s.text, c, ctx.px(12), TextAnchor::Centre);
+        ctx.out.addText(p, s.text, c, ctx.textPx(12), TextAnchor::Centre);
         break;
     }
   }
@@ -113,8 +114,11 @@ void drawRoboViz(const OverlayContext& ctx, const RoboVizScene& scene) {
     const auto at = ctx.playerPos(a.agent);
     if (!at) continue;
     ctx.begin(Layer::RoboViz, Space::World, a.agent, "roboviz-agent");
-    ctx.out.addText(*at + V3(0, 0, 0.6), a.text, fromBytes({a.rgb[0], a.rgb[1], a.rgb[2], 255}),
-                    ctx.px(12), TextAnchor::Bottom, true);
+    // RoboViz puts it 0.6 m above the agent; the renderer's number disc sits there, so
+    // it goes just below the agent instead.
+    ctx.out.addText(V3(at->x(), at->y() - 0.35, 0.0), a.text,
+                    fromBytes({a.rgb[0], a.rgb[1], a.rgb[2], 255}), ctx.textPx(12), TextAnchor::Top,
+                    true);
   }
 }
 
@@ -144,7 +148,16 @@ void drawFocus(const OverlayContext& ctx, const DecisionTrace& t) {
               std::to_string(s.stateCycles) + ")";
   }
   if (!skills.empty()) lines.emplace_back("skills: " + skills, false);
-  const double row = 16 * ctx.scale, pad = 8 * ctx.scale, w = 360 * ctx.scale;
+  const double row = 17 * ctx.textPx(1), pad = 8 * ctx.scale, size = ctx.textPx(12);
+  double widest = 0.0;
+  for (const auto& line : lines) widest = std::max(widest, approxTextWidth(line.first, size));
+  const double w = std::min(widest + 2 * pad, 0.6 * ctx.options.viewportWidth);
+  // A line wider than the panel is cut with "..." rather than running off it.
+  const auto maxChars = static_cast<std::size_t>((w - 2 * pad) / (0.62 * size));
+  for (auto& line : lines) {
+    if (line.first.size() > maxChars && maxChars > 3)
+      line.first = line.first.substr(0, maxChars - 3) + "...";
+  }
   const double h = 2 * pad + row * static_cast<double>(lines.size());
   const double x0 = ctx.options.viewportWidth - w - 10 * ctx.scale;
   const double y0 = ctx.options.viewportHeight - h - 10 * ctx.scale;
@@ -153,21 +166,33 @@ void drawFocus(const OverlayContext& ctx, const DecisionTrace& t) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     ctx.out.addText(V3(x0 + pad, y0 + pad + row * (static_cast<double>(i) + 0.5), 0),
                     lines[i].first,
-                    i == 0 ? ctx.team(t.player.side) : ctx.colour(ThemeColour::Text), ctx.px(12),
+                    i == 0 ? ctx.team(t.player.side) : ctx.colour(ThemeColour::Text), size,
                     TextAnchor::Left, lines[i].second);
   }
 }
 
 void drawLegend(const OverlayContext& ctx) {
+  // The entries of the layers shown; the legend alone shows every entry.
+  bool anyLayer = false;
+  for (std::size_t i = 0; i < kThemeColourCount; ++i) {
+    const Layer l = kThemeEntries[i].layer;
+    anyLayer = anyLayer || (l != Layer::Legend && ctx.options.layers.has(l));
+  }
   std::vector<const ThemeEntry*> entries;
   for (std::size_t i = 0; i < kThemeColourCount; ++i) {
     const ThemeEntry& e = kThemeEntries[i];
-    if (!e.label.empty() && ctx.options.layers.has(e.layer)) entries.push_back(&e);
+    if (!e.label.empty() && (!anyLayer || ctx.options.layers.has(e.layer))) entries.push_back(&e);
   }
   if (entries.empty()) return;
-  const double row = 17 * ctx.scale, pad = 8 * ctx.scale, colW = 190 * ctx.scale;
-  const std::size_t rows = (entries.size() + 1) / 2;
-  const double w = 2 * colW + pad, h = 2 * pad + row * static_cast<double>(rows);
+  const double size = ctx.textPx(12), swatch = 30 * ctx.scale;
+  double widest = 0.0;
+  for (const ThemeEntry* e : entries) widest = std::max(widest, approxTextWidth(e->label, size));
+  const double row = 17 * ctx.textPx(1), pad = 8 * ctx.scale, colW = swatch + widest + pad;
+  // Three columns (wide and low: it covers less of the field) unless that is too wide.
+  const std::size_t kColumns = 3 * colW + pad <= 0.6 * ctx.options.viewportWidth ? 3 : 2;
+  const std::size_t rows = (entries.size() + kColumns - 1) / kColumns;
+  const double columns = static_cast<double>(std::min(kColumns, entries.size()));
+  const double w = columns * colW + pad, h = 2 * pad + row * static_cast<double>(rows);
   const double x0 = 10 * ctx.scale, y0 = ctx.options.viewportHeight - h - 10 * ctx.scale;
   ctx.begin(Layer::Legend, Space::Screen, {}, "legend");
   ctx.out.addConvexPolyFilled(rect(x0, y0, x0 + w, y0 + h), ctx.colour(ThemeColour::Panel));
@@ -178,8 +203,8 @@ void drawLegend(const OverlayContext& ctx) {
         ctx.theme.colours[static_cast<std::size_t>(entries[i] - kThemeEntries.data())];
     ctx.out.addConvexPolyFilled(rect(x, y - 4 * ctx.scale, x + 24 * ctx.scale, y + 4 * ctx.scale),
                                 withAlpha(c, std::max(c.a, 0.6f)));
-    ctx.out.addText(V3(x + 30 * ctx.scale, y, 0), std::string(entries[i]->label),
-                    ctx.colour(ThemeColour::Text), ctx.px(12), TextAnchor::Left);
+    ctx.out.addText(V3(x + swatch, y, 0), std::string(entries[i]->label),
+                    ctx.colour(ThemeColour::Text), size, TextAnchor::Left);
   }
 }
 

@@ -24,11 +24,6 @@ const DecisionTrace* teamStrategy(const Traces& traces, Side side) {
   return nullptr;
 }
 
-std::string teamName(const Frame& frame, Side side) {
-  const std::string& n = side == Side::Left ? frame.game.teamLeft : frame.game.teamRight;
-  return n.empty() ? std::string(sideName(side)) : n;
-}
-
 // Sec1..Sec4 are the quarters of the field in the team frame (assets/fuzzy/strategy.fll):
 // Sec1 in front of the own goal. The right team's own goal is at +x.
 int sectionOf(const Frame& frame, Side side) {
@@ -59,7 +54,7 @@ void drawSections(const OverlayContext& ctx, const Traces& traces) {
       ctx.begin(Layer::Strategy, Space::World, {side, 0}, active ? "section-ball" : "section");
       const double y = hw + (side == Side::Left ? 0.9 : 0.25);
       ctx.out.addText(V3(cx, y, 0), "Sec" + std::to_string(sec),
-                      withAlpha(ctx.team(side), active ? 1.0f : 0.6f), ctx.px(active ? 15 : 12),
+                      withAlpha(ctx.team(side), active ? 1.0f : 0.6f), ctx.textPx(active ? 15 : 12),
                       TextAnchor::Bottom, active);
     }
   }
@@ -68,7 +63,7 @@ void drawSections(const OverlayContext& ctx, const Traces& traces) {
 }  // namespace
 
 PanelBox strategyPanel(const OverlayContext& ctx, Side side) {
-  const double w = 230 * ctx.scale, h = 112 * ctx.scale, m = 10 * ctx.scale;
+  const double w = 250 * ctx.scale, h = 112 * ctx.scale, m = 10 * ctx.scale;
   const double x0 = side == Side::Left ? m : ctx.options.viewportWidth - m - w;
   return {x0, m, x0 + w, m + h};
 }
@@ -85,18 +80,21 @@ void drawStrategy(const OverlayContext& ctx, const Traces& traces) {
     ctx.out.addConvexPolyFilled(rect(b.x0, b.y0, b.x1, b.y1), ctx.colour(ThemeColour::Panel));
     const bool chosenOk = s.chosen >= 0 && s.chosen < 4;
     const std::string chosen = chosenOk ? std::string(kStrategyNames[s.chosen]) : "-";
-    ctx.out.addText(V3(b.x0 + pad, b.y0 + pad, 0),
-                    teamName(ctx.frame, side) + ": " + chosen + "  ball Sec" +
-                        std::to_string(sectionOf(ctx.frame, side)),
-                    ctx.team(side), ctx.px(14), TextAnchor::TopLeft, true);
-    const double labelW = 84 * ctx.scale, barW = (b.x1 - b.x0) - labelW - 3 * pad - 34 * ctx.scale;
+    // The team is told by the colour and the side of the screen (its name is in the HUD).
+    ctx.out.addText(V3(b.x0 + pad, b.y0 + pad, 0), chosen, ctx.team(side), ctx.textPx(14),
+                    TextAnchor::TopLeft, true);
+    ctx.out.addText(V3(b.x1 - pad, b.y0 + pad, 0),
+                    "ball in Sec" + std::to_string(sectionOf(ctx.frame, side)),
+                    ctx.colour(ThemeColour::Text), ctx.textPx(12), TextAnchor::TopRight);
+    const double labelW = approxTextWidth("GoodToGoal", ctx.textPx(12)) + pad,
+                 barW = (b.x1 - b.x0) - labelW - 3 * pad - 34 * ctx.scale;
     for (int i = 0; i < 4; ++i) {
       const double y = b.y0 + pad + 22 * ctx.scale + i * row;
       const double m = std::clamp(s.membership[static_cast<std::size_t>(i)], 0.0, 1.0);
       const double bx = b.x0 + pad + labelW;
       const bool isChosen = i == s.chosen;
       ctx.out.addText(V3(b.x0 + pad, y + row / 2, 0), std::string(kStrategyNames[i]),
-                      ctx.colour(ThemeColour::Text), ctx.px(12), TextAnchor::Left, isChosen);
+                      ctx.colour(ThemeColour::Text), ctx.textPx(12), TextAnchor::Left, isChosen);
       ctx.out.addConvexPolyFilled(rect(bx, y + 3 * ctx.scale, bx + barW, y + row - 3 * ctx.scale),
                                   {1.0f, 1.0f, 1.0f, 0.15f});
       if (m > 0.0) {
@@ -105,12 +103,14 @@ void drawStrategy(const OverlayContext& ctx, const Traces& traces) {
             isChosen ? ctx.team(side) : render::Rgba{0.85f, 0.85f, 0.85f, 0.8f});
       }
       ctx.out.addText(V3(bx + barW + pad / 2, y + row / 2, 0), fixed(m, 2),
-                      ctx.colour(ThemeColour::Text), ctx.px(11), TextAnchor::Left);
+                      ctx.colour(ThemeColour::Text), ctx.textPx(11), TextAnchor::Left);
     }
   }
 }
 
 void drawAreas(const OverlayContext& ctx, const Traces& traces) {
+  constexpr std::size_t kMaxFilledAreas = 4;
+  const bool fillAreas = traces.size() <= kMaxFilledAreas;
   for (const DecisionTrace* t : traces) {
     const StrategyTrace& s = t->strategy;
     if (!s.evaluated) continue;
@@ -120,15 +120,17 @@ void drawAreas(const OverlayContext& ctx, const Traces& traces) {
     const Eigen::Vector2d hi = s.areaMin_m.cwiseMax(s.areaMax_m);
     const std::vector<V3> box = {V3(lo.x(), lo.y(), 0), V3(hi.x(), lo.y(), 0),
                                  V3(hi.x(), hi.y(), 0), V3(lo.x(), hi.y(), 0)};
-    ctx.out.addConvexPolyFilled(box, withAlpha(team, 0.10f));
-    ctx.out.addPolyline(box, withAlpha(team, 0.55f), 1.5f, true);
+    // 22 overlapping translucent fills cost llvmpipe ~25 % of the frame (docs/overlays.md) and
+    // blur into one another, so the fill is kept for a few selected players only.
+    if (fillAreas) ctx.out.addConvexPolyFilled(box, withAlpha(team, 0.12f));
+    ctx.out.addPolyline(box, withAlpha(team, 0.45f), 1.5f, true);
     ctx.begin(Layer::Areas, Space::World, t->player, "home");
     const V3 home = ground(s.homePosition_m);
     ctx.out.addDisc(home, 0.16, withAlpha(team, 0.9f));
     ctx.out.addDisc(home, 0.24, {1.0f, 1.0f, 1.0f, 0.8f}, false, 1.5f);
     const std::string label =
         "H" + std::to_string(t->player.unum) + (t->action.empty() ? "" : " " + t->action);
-    ctx.out.addText(home - V3(0, 0.3, 0), label, withAlpha(team, 1.0f), ctx.px(11),
+    ctx.out.addText(home - V3(0, 0.3, 0), label, withAlpha(team, 1.0f), ctx.textPx(11),
                     TextAnchor::Top);
   }
 }
@@ -143,7 +145,7 @@ void drawMarking(const OverlayContext& ctx, const Traces& traces) {
       for (const MarkCandidateTrace& c : m.candidates) {
         ctx.out.addDisc(ground(c.pos_m), 0.32, ctx.colour(ThemeColour::Refused), false, 1.5f);
         ctx.out.addText(ground(c.pos_m) + V3(0, -0.4, 0), "threat " + fixed(c.threat, 2),
-                        ctx.colour(ThemeColour::Marking), ctx.px(11), TextAnchor::Top);
+                        ctx.colour(ThemeColour::Marking), ctx.textPx(11), TextAnchor::Top);
       }
     }
     if (!m.ok) continue;
@@ -158,7 +160,7 @@ void drawMarking(const OverlayContext& ctx, const Traces& traces) {
     ctx.out.addDisc(V3(target.x(), target.y(), 0), 0.38, c, false, 2.0f);
     const std::string what =
         m.mode == MarkMode::Ball ? "marks ball" : "marks " + std::to_string(m.opponent.unum);
-    ctx.out.addText((from + to) / 2 + V3(0, 0.15, 0), what, c, ctx.px(11), TextAnchor::Bottom);
+    ctx.out.addText((from + to) / 2 + V3(0, 0.15, 0), what, c, ctx.textPx(11), TextAnchor::Bottom);
   }
 }
 
@@ -190,7 +192,7 @@ void drawOwnership(const OverlayContext& ctx, const Traces& traces) {
     ctx.out.addConvexPolyFilled(rect(b.x0, y0, b.x1, y1), ctx.colour(ThemeColour::Panel));
     ctx.out.addDisc(V3(b.x0 + 16 * ctx.scale, (y0 + y1) / 2, 0), 6 * ctx.scale, ctx.colour(colour));
     ctx.out.addText(V3(b.x0 + 28 * ctx.scale, (y0 + y1) / 2, 0), text, ctx.colour(colour),
-                    ctx.px(13), TextAnchor::Left, true);
+                    ctx.textPx(13), TextAnchor::Left, true);
   }
 }
 
@@ -199,8 +201,9 @@ void drawSay(const OverlayContext& ctx, const Traces& traces) {
     if (t->say.empty()) continue;
     ctx.begin(Layer::Say, Space::World, t->player, "say");
     const V3 at = ctx.playerPos(t->player).value_or(ground(t->selfPos_m));
-    ctx.out.addText(V3(at.x(), at.y(), 0.95), "\"" + t->say + "\"", ctx.colour(ThemeColour::Say),
-                    ctx.px(13), TextAnchor::Bottom, true);
+    // Below the speaker: the renderer's number disc is above it.
+    ctx.out.addText(V3(at.x(), at.y() - 0.4, 0.0), "\"" + t->say + "\"",
+                    ctx.colour(ThemeColour::Say), ctx.textPx(13), TextAnchor::Top, true);
   }
 }
 

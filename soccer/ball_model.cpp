@@ -12,7 +12,9 @@ namespace {
 // reason a prediction ends in practice.
 constexpr int kMaxContacts = 24;
 
-double horizontalSpeed(const BallState& s) { return s.vel_mps.head<2>().norm(); }
+double horizontalSpeed(const BallState& s) {
+  return s.vel_mps.head<2>().norm();
+}
 
 BallState rollFor(const BallState& s, double t, const BallModelParams& p) {
   const double k = p.rollingDecay_per_s;
@@ -50,7 +52,7 @@ double contactTime(const BallState& s, const BallModelParams& p) {
   double t = (vz0 + std::sqrt(vz0 * vz0 + 2.0 * g * drop)) / g;  // drag-free estimate
   const double apex = vz0 > 0.0 ? std::log(1.0 + k * vz0 / g) / k : 0.0;
   t = std::max(t, apex + 1e-6);
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 12; ++i) {  // quadratic convergence: 3-5 steps reach 1e-10 m
     const BallState at = flyFor(s, t, p);
     const double f = at.pos_m.z() - h;
     if (std::abs(f) < 1e-10 || at.vel_mps.z() >= 0.0) break;
@@ -145,8 +147,7 @@ double rollingLaunchSpeed(double distance_m, double arrivalSpeed_mps, const Ball
   return arrivalSpeed_mps + p.rollingDecay_per_s * std::max(0.0, distance_m);
 }
 
-std::optional<double> timeToCover(const BallState& s, double distance_m,
-                                  const BallModelParams& p) {
+std::optional<double> timeToCover(const BallState& s, double distance_m, const BallModelParams& p) {
   double remaining = distance_m;
   double elapsed = 0.0;
   std::optional<double> result;
@@ -195,8 +196,8 @@ double timeUntilSpeedBelow(const BallState& s, double speed_mps, const BallModel
       [&](const BallState& start) {
         const double vh = horizontalSpeed(start);
         if (speed_mps <= 0.0) return;  // exponential decay never reaches zero
-        result = vh <= speed_mps ? elapsed
-                                 : elapsed + std::log(vh / speed_mps) / p.rollingDecay_per_s;
+        result =
+            vh <= speed_mps ? elapsed : elapsed + std::log(vh / speed_mps) / p.rollingDecay_per_s;
       });
   return result;
 }

@@ -14,16 +14,16 @@
 namespace scorpius::ball {
 
 struct BallModelParams {
-  double rollingDecay_per_s = 1.06;   // ball-physics.md §3: measured 1.062-1.063 (derived 1.053)
-  double airDecay_per_s = 0.385;      // §1.2: c_lin / m = 0.01 / 0.026 (measured 0.384)
-  double restitution = 0.68;          // §3: measured first-bounce e (ball.rsg says 0.8)
-  double minBounceSpeed_mps = 0.8;    // ball.rsg min bounce velocity: slower impacts settle
-  double impactKeep = 5.0 / 7.0;      // §1.2: horizontal speed kept by a spinless no-slip impact
-  double gravity_mps2 = 9.81;         // spark.rb
-  double restHeight_m = 0.0403;       // §3: resting centre height (soft-contact sink)
-  double stoppedSpeed_mps = 0.01;     // §1.1: treat slower balls as stopped
-  double airborneHeight_m = 0.01;     // above restHeight + this, a ball counts as airborne
-  bool launchedWithoutSpin = true;    // apply impactKeep at the first contact of a flight
+  double rollingDecay_per_s = 1.06;  // ball-physics.md §3: measured 1.062-1.063 (derived 1.053)
+  double airDecay_per_s = 0.385;     // §1.2: c_lin / m = 0.01 / 0.026 (measured 0.384)
+  double restitution = 0.68;         // §3: measured first-bounce e (ball.rsg says 0.8)
+  double minBounceSpeed_mps = 0.8;   // ball.rsg min bounce velocity: slower impacts settle
+  double impactKeep = 5.0 / 7.0;     // §1.2: horizontal speed kept by a spinless no-slip impact
+  double gravity_mps2 = 9.81;        // spark.rb
+  double restHeight_m = 0.0403;      // §3: resting centre height (soft-contact sink)
+  double stoppedSpeed_mps = 0.01;    // §1.1: treat slower balls as stopped
+  double airborneHeight_m = 0.01;    // above restHeight + this, a ball counts as airborne
+  bool launchedWithoutSpin = true;   // apply impactKeep at the first contact of a flight
 };
 
 enum class BallPhase { Stopped, Rolling, Airborne };

@@ -24,9 +24,12 @@ enum class PassType : std::uint8_t { Secure, Normal, Risky };  // paper §II.B.1
 
 constexpr std::string_view passTypeName(PassType t) {
   switch (t) {
-    case PassType::Secure: return "Secure";
-    case PassType::Normal: return "Normal";
-    case PassType::Risky: return "Risky";
+    case PassType::Secure:
+      return "Secure";
+    case PassType::Normal:
+      return "Normal";
+    case PassType::Risky:
+      return "Risky";
   }
   return "Secure";
 }
@@ -36,25 +39,24 @@ constexpr std::string_view passTypeName(PassType t) {
 enum class Refusal : std::uint8_t {
   Accepted,
   NotEvaluated,
-  NoBall,              // the ball's position is unknown or too old
-  TooFar,              // the target needs more than MaxKickForce
-  TooSteep,            // the minimum elevation exceeds MaxKickDegree
-  GoalieFaster,        // shoot to goal: dt <= 0
-  OpponentFirstToBall, // pass: t1 >= t2
-  Intercepted,         // pass: some opponent has t(i) <= t1(i)
-  ReceiverPressed,     // pass: the receiver's secure time is not met
+  NoBall,               // the ball's position is unknown or too old
+  TooFar,               // the target needs more than MaxKickForce
+  TooSteep,             // the minimum elevation exceeds MaxKickDegree
+  GoalieFaster,         // shoot to goal: dt <= 0
+  OpponentFirstToBall,  // pass: t1 >= t2
+  Intercepted,          // pass: some opponent has t(i) <= t1(i)
+  ReceiverPressed,      // pass: the receiver's secure time is not met
   ReceiverUnknown,
-  OpponentInCone,      // dribble: an opponent within SecureDribbleDistance in the cone
-  NotNearestAfterT1,   // dribble: someone else is nearer the ball after t1
-  NoCandidate,         // mark: no unmarked opponent in the strategic area
+  OpponentInCone,     // dribble: an opponent within SecureDribbleDistance in the cone
+  NotNearestAfterT1,  // dribble: someone else is nearer the ball after t1
+  NoCandidate,        // mark: no unmarked opponent in the strategic area
 };
 
 constexpr std::string_view refusalName(Refusal r) {
   constexpr std::array<std::string_view, 13> kNames = {
-      "Accepted",       "NotEvaluated",      "NoBall",          "TooFar",
-      "TooSteep",       "GoalieFaster",      "OpponentFirstToBall", "Intercepted",
-      "ReceiverPressed", "ReceiverUnknown",  "OpponentInCone",  "NotNearestAfterT1",
-      "NoCandidate"};
+      "Accepted",       "NotEvaluated",        "NoBall",      "TooFar",          "TooSteep",
+      "GoalieFaster",   "OpponentFirstToBall", "Intercepted", "ReceiverPressed", "ReceiverUnknown",
+      "OpponentInCone", "NotNearestAfterT1",   "NoCandidate"};
   return kNames[static_cast<std::size_t>(r)];
 }
 
@@ -63,10 +65,10 @@ struct ShootToPositionTrace {
   Eigen::Vector2d target_m = Eigen::Vector2d::Zero();
   bool ok = false;
   Refusal refusal = Refusal::NotEvaluated;
-  double distance_m = 0.0;          // ball to target
-  double minElevation_rad = 0.0;    // lowest elevation clearing the opponents on the path
-  double elevation_rad = 0.0;       // chosen, in [minElevation, MaxKickDegree]
-  double power = 0.0;               // kick power (wire units), <= MaxKickForce when ok
+  double distance_m = 0.0;        // ball to target
+  double minElevation_rad = 0.0;  // lowest elevation clearing the opponents on the path
+  double elevation_rad = 0.0;     // chosen, in [minElevation, MaxKickDegree]
+  double power = 0.0;             // kick power (wire units), <= MaxKickForce when ok
   double launchSpeed_mps = 0.0;
   double arrivalSpeed_mps = 0.0;
 };
@@ -96,8 +98,8 @@ struct ShootTrace {
 struct PassOpponentTrace {
   PlayerId opponent;
   Eigen::Vector2d p_m = Eigen::Vector2d::Zero();  // the critical point on the ball path
-  double t_s = 0.0;    // opponent's time to reach p(i), reach enlarged by E1
-  double t1_s = 0.0;   // ball's time to reach p(i), delayed by E2 (includes t1)
+  double t_s = 0.0;   // opponent's time to reach p(i), reach enlarged by E1
+  double t1_s = 0.0;  // ball's time to reach p(i), delayed by E2 (includes t1)
   bool intercepts = false;
 };
 
@@ -197,7 +199,7 @@ struct DecisionTrace {
   // The agent's beliefs this cycle (field frame).
   Eigen::Vector2d selfPos_m = Eigen::Vector2d::Zero();
   BallState ball;
-  double ballConfidence = 0.0;             // 0..1
+  double ballConfidence = 0.0;              // 0..1
   std::vector<Eigen::Vector2d> ballPath_m;  // predicted path, one point per pathStep_s
   double pathStep_s = 0.2;
 

@@ -14,7 +14,7 @@ function(scorpius_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(folder soccer protocol render overlays sim agent agent_world monitor architecture)
+foreach(folder soccer protocol render overlays sim agent agent_world agent_team monitor architecture)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

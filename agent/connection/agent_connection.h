@@ -22,8 +22,8 @@ struct ConnectionConfig {
   std::string scene = "rsg/agent/sphere.rsg";  // the sphere body's scene (server profile)
   int robotType = -1;                          // -1: not sent
   std::string teamName = "Scorpius";
-  int unum = 0;                                // 0: the server picks
-  bool syncMode = true;                        // end every message with (syn)
+  int unum = 0;          // 0: the server picks
+  bool syncMode = true;  // end every message with (syn)
 };
 
 struct Polled {

@@ -23,19 +23,20 @@ struct BodyParams {
   double kickSpeedPerPowerGround_mps = 0.160;  // rolling ball speed after the push, per power
   double kickSpeedPerPowerAir_mps = 0.172;     // airborne speed after the push, per power
   double maxKickForce = 100.0;                 // paper "MaxKickForce", power units (server clamp)
-  double maxKickDegree_rad = kPi / 4;            // paper "MaxKickDegree": highest elevation we use
+  double maxKickDegree_rad = kPi / 4;          // paper "MaxKickDegree": highest elevation we use
   double kickReach_m = 0.332;                  // sphere 0.22 + ball 0.042 + margin 0.07 (§5.5.2)
-  double kickDelay_s = 0.16;  // command to ball at full speed: 3 cycles (§5.5.3) + half the 0.2 s push
-  double radius_m = 0.22;                      // sphere radius (§5.3)
-  double maxSpeed_mps = 3.41;                  // drive terminal speed at power 100 (§5.5.4)
-  double driveTimeConstant_s = 0.665;          // first-order drive response (§5.5.4)
-  double maxDrivePower = 100.0;                // drive vector length clamp (§5.5.4)
-  double catchReach_m = 1.062;                 // 0.22 + 0.042 + margin 0.8 (§5.5.5)
-  double catchAreaDepth_m = 1.8;               // the ball must be this near our goal line (§5.5.5)
-  double catchAreaHalfWidth_m = 3.0;           // ... and this near the centre line of the goal
-  double maxPanAngle_rad = kPi / 2;            // paper "MaxPanAngle": 90 deg per command (§5.5.6)
-  double maxTiltAngle_rad = kPi / 18;          // 10 deg per command (§5.5.6)
-  double viewHalfAngle_rad = kPi / 2;          // static vision cone half-angle (§5.5.7)
+  double kickDelay_s =
+      0.16;  // command to ball at full speed: 3 cycles (§5.5.3) + half the 0.2 s push
+  double radius_m = 0.22;              // sphere radius (§5.3)
+  double maxSpeed_mps = 3.41;          // drive terminal speed at power 100 (§5.5.4)
+  double driveTimeConstant_s = 0.665;  // first-order drive response (§5.5.4)
+  double maxDrivePower = 100.0;        // drive vector length clamp (§5.5.4)
+  double catchReach_m = 1.062;         // 0.22 + 0.042 + margin 0.8 (§5.5.5)
+  double catchAreaDepth_m = 1.8;       // the ball must be this near our goal line (§5.5.5)
+  double catchAreaHalfWidth_m = 3.0;   // ... and this near the centre line of the goal
+  double maxPanAngle_rad = kPi / 2;    // paper "MaxPanAngle": 90 deg per command (§5.5.6)
+  double maxTiltAngle_rad = kPi / 18;  // 10 deg per command (§5.5.6)
+  double viewHalfAngle_rad = kPi / 2;  // static vision cone half-angle (§5.5.7)
 };
 
 // Time models of other players (paper §III: "move ... with their MaxSpeed").
@@ -47,11 +48,12 @@ struct PlayerTimeParams {
 };
 
 struct ShootParams {
-  int goalTargets = 7;              // paper: the goal quantised into n positions
-  double postMargin_m = 0.15;       // keep targets this far inside the posts
-  double minDt_s = 0.0;             // accept a target when dt > this
-  double behindDistance_m = 0.24;   // horizontal centre distance behind the ball to kick from
-  double alignTolerance_rad = kPi / 120;// kick when self->ball is this close to the target bearing
+  int goalTargets = 7;             // paper: the goal quantised into n positions
+  double postMargin_m = 0.15;      // keep targets this far inside the posts
+  double minDt_s = 0.0;            // accept a target when dt > this
+  double behindDistance_m = 0.24;  // horizontal centre distance behind the ball to kick from
+  double alignTolerance_rad =
+      kPi / 120;                      // kick when self->ball is this close to the target bearing
   double shotArrivalSpeed_mps = 2.0;  // least speed wanted when the ball crosses the line
 };
 
@@ -76,10 +78,10 @@ struct PassParams {
 };
 
 struct DribbleParams {
-  double secureDribbleAngle_rad = kPi / 6;  // paper "SecureDribbleAngle": cone half-angle
-  double secureDribbleDistance_m = 2.0;     // paper "SecureDribbleDistance"
+  double secureDribbleAngle_rad = kPi / 6;    // paper "SecureDribbleAngle": cone half-angle
+  double secureDribbleDistance_m = 2.0;       // paper "SecureDribbleDistance"
   double maxBallControllableSpeed_mps = 0.8;  // paper "MaxBallControllableSpeed"
-  double dribbleKickPower = 12.0;           // a short push: about 1.9 m/s
+  double dribbleKickPower = 12.0;             // a short push: about 1.9 m/s
 };
 
 struct MarkParams {
@@ -88,29 +90,29 @@ struct MarkParams {
 };
 
 struct ClearParams {
-  double clearPower = 100.0;         // clear with full power
-  double clearElevation_rad = kPi / 9; // lift it over nearby players
-  int directions = 9;                // candidate directions over the forward half
+  double clearPower = 100.0;            // clear with full power
+  double clearElevation_rad = kPi / 9;  // lift it over nearby players
+  int directions = 9;                   // candidate directions over the forward half
 };
 
 struct WorldParams {
-  double ballAlpha = 0.6;              // alpha-beta gains of the ball filter
+  double ballAlpha = 0.6;  // alpha-beta gains of the ball filter
   double ballBeta = 0.3;
-  double playerAlpha = 0.5;            // ... of the player filters
+  double playerAlpha = 0.5;  // ... of the player filters
   double playerBeta = 0.2;
-  double selfAlpha = 0.7;              // ... of our own position (landmark fixes)
+  double selfAlpha = 0.7;  // ... of our own position (landmark fixes)
   double selfBeta = 0.3;
-  double confidenceHalfLife_s = 1.0;   // confidence halves every this long unseen
-  double forgetAfter_s = 6.0;          // beliefs older than this are dropped
-  double heardConfidence = 0.6;        // confidence of a belief filled from a hear message
-  double maxBallSpeed_mps = 25.0;      // faster estimates are measurement noise
+  double confidenceHalfLife_s = 1.0;  // confidence halves every this long unseen
+  double forgetAfter_s = 6.0;         // beliefs older than this are dropped
+  double heardConfidence = 0.6;       // confidence of a belief filled from a hear message
+  double maxBallSpeed_mps = 25.0;     // faster estimates are measurement noise
   double maxPlayerSpeed_mps = 5.0;
 };
 
 struct SayParams {
-  int saySlots = 11;                 // cycles between two messages of one player (unum slot)
-  double alertDistance_m = 9.0;      // goalie alerts about opponents this close to our goal
-  int maxAlertOpponents = 3;         // fits 20 characters
+  int saySlots = 11;             // cycles between two messages of one player (unum slot)
+  double alertDistance_m = 9.0;  // goalie alerts about opponents this close to our goal
+  int maxAlertOpponents = 3;     // fits 20 characters
 };
 
 struct AgentParams {

@@ -23,19 +23,20 @@ struct Entry {
   std::string comment;
 };
 
-bool isDegrees(const std::string& key) { return key.ends_with("_deg"); }
+bool isDegrees(const std::string& key) {
+  return key.ends_with("_deg");
+}
 
 void addPassType(std::vector<Entry>& t, const std::string& s, PassTypeParams& p) {
   t.push_back({s, "E1_m", &p.E1_m, "paper E1: opponent reach enlarged by this (m)"});
   t.push_back({s, "E2_s", &p.E2_s, "paper E2: ball time to p(i) delayed by this (s)"});
   t.push_back({s, "secureTime_s", &p.secureTime_s, "paper Secure Time t5 for the receiver"});
-  t.push_back({s, "behindError_m", &p.behindError_m,
-               "paper factor 3: max error getting behind the ball"});
+  t.push_back(
+      {s, "behindError_m", &p.behindError_m, "paper factor 3: max error getting behind the ball"});
   t.push_back({s, "arrivalSpeed_mps", &p.arrivalSpeed_mps, "ball speed wanted at the receiver"});
 }
 
-std::vector<Entry> table(AgentParams& a) {
-  std::vector<Entry> t;
+void addBallAndBody(std::vector<Entry>& t, AgentParams& a) {
   auto& b = a.ballModel;
   t.push_back({"ballModel", "rollingDecay_per_s", &b.rollingDecay_per_s,
                "rolling decay k, ball-physics.md s3 measured 1.06"});
@@ -68,6 +69,9 @@ std::vector<Entry> table(AgentParams& a) {
                "paper MaxPanAngle: pan change per command when searching"});
   t.push_back({"body", "maxTiltAngle_deg", &y.maxTiltAngle_rad, "tilt change per command"});
   t.push_back({"body", "viewHalfAngle_deg", &y.viewHalfAngle_rad, "vision cone half-angle"});
+}
+
+void addDecisions(std::vector<Entry>& t, AgentParams& a) {
   auto& p = a.players;
   t.push_back({"players", "reaction_s", &p.reaction_s, "opponent reaction time to a kick"});
   t.push_back({"players", "opponentReach_m", &p.opponentReach_m, "opponent takes the ball here"});
@@ -95,12 +99,15 @@ std::vector<Entry> table(AgentParams& a) {
   t.push_back({"dribble", "maxBallControllableSpeed_mps", &d.maxBallControllableSpeed_mps,
                "paper MaxBallControllableSpeed"});
   t.push_back({"dribble", "dribbleKickPower", &d.dribbleKickPower, "kick power of a dribble"});
-  t.push_back({"mark", "markSecureDistance_m", &a.mark.markSecureDistance_m,
-               "paper MarkSecureDistance"});
+  t.push_back(
+      {"mark", "markSecureDistance_m", &a.mark.markSecureDistance_m, "paper MarkSecureDistance"});
   t.push_back({"mark", "markedRadius_m", &a.mark.markedRadius_m, "teammate this close = marked"});
   t.push_back({"clear", "clearPower", &a.clear.clearPower, "kick power of a clearance"});
   t.push_back({"clear", "clearElevation_deg", &a.clear.clearElevation_rad, "clearance lift"});
   t.push_back({"clear", "directions", &a.clear.directions, "candidate clearance directions"});
+}
+
+void addWorldAndSay(std::vector<Entry>& t, AgentParams& a) {
   auto& w = a.world;
   t.push_back({"world", "ballAlpha", &w.ballAlpha, "alpha of the ball alpha-beta filter"});
   t.push_back({"world", "ballBeta", &w.ballBeta, "beta of the ball alpha-beta filter"});
@@ -117,6 +124,13 @@ std::vector<Entry> table(AgentParams& a) {
   t.push_back({"say", "saySlots", &a.say.saySlots, "cycles between one player's messages"});
   t.push_back({"say", "alertDistance_m", &a.say.alertDistance_m, "goalie alert radius"});
   t.push_back({"say", "maxAlertOpponents", &a.say.maxAlertOpponents, "opponents per alert"});
+}
+
+std::vector<Entry> table(AgentParams& a) {
+  std::vector<Entry> t;
+  addBallAndBody(t, a);
+  addDecisions(t, a);
+  addWorldAndSay(t, a);
   return t;
 }
 

@@ -46,7 +46,7 @@ DribbleTrace canDribble(const WorldModel& wm, double direction_rad, const AgentP
       out.nearestAfterT1 = o.id;
     }
   }
-  out.refusal = !out.opponentsInCone.empty() ? Refusal::OpponentInCone
+  out.refusal = !out.opponentsInCone.empty()    ? Refusal::OpponentInCone
                 : out.nearestAfterT1 == wm.self ? Refusal::Accepted
                                                 : Refusal::NotNearestAfterT1;
   out.ok = out.refusal == Refusal::Accepted;

@@ -21,13 +21,13 @@ struct PathPoint {
   bool overhead;      // too high to intercept
 };
 
-std::vector<PathPoint> pathPoints(const BallState& launch, const Eigen::Vector2d& target,
-                                  double t1, const PassTypeParams& type, const AgentParams& p) {
+std::vector<PathPoint> pathPoints(const BallState& launch, const Eigen::Vector2d& target, double t1,
+                                  const PassTypeParams& type, const AgentParams& p) {
   std::vector<PathPoint> out;
   const Eigen::Vector2d from = launch.pos_m.head<2>();
   const double len = (target - from).norm();
-  const Eigen::Vector2d u = len > 1e-9 ? Eigen::Vector2d((target - from) / len)
-                                       : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d u =
+      len > 1e-9 ? Eigen::Vector2d((target - from) / len) : Eigen::Vector2d::UnitX();
   const int n = std::max(1, static_cast<int>(std::ceil(len / p.pass.pathStep_m)));
   for (int i = 1; i <= n; ++i) {
     const double s = len * i / n;
@@ -42,14 +42,17 @@ std::vector<PathPoint> pathPoints(const BallState& launch, const Eigen::Vector2d
 
 // Opponent i against the path: the point with the least margin t(i) - t1(i).
 PassOpponentTrace checkOpponent(const PlayerBelief& o, const std::vector<PathPoint>& path,
-                                const PassTypeParams& type, double maxError,
-                                const AgentParams& p) {
+                                const PassTypeParams& type, double maxError, const AgentParams& p) {
   PassOpponentTrace out;
   out.opponent = o.id;
   double worst = kNever_s;
   for (const auto& pt : path) {
     if (pt.overhead) continue;
     const double reach = p.players.opponentReach_m + type.E1_m + pt.along_m * std::tan(maxError);
+    // travelTime(d) >= d / MaxSpeed: when even that bound cannot beat the worst margin so far,
+    // the exact time cannot either (an exact prune, it changes no result).
+    const double gap = std::max(0.0, (pt.p - o.pos_m).norm() - reach);
+    if (p.players.reaction_s + gap / p.body.maxSpeed_mps - pt.ballTime_s >= worst) continue;
     const double t = p.players.reaction_s + playerTimeTo(o.pos_m, o.vel_mps, pt.p, reach, p.body);
     if (t - pt.ballTime_s < worst) {
       worst = t - pt.ballTime_s;
@@ -66,8 +69,8 @@ double nearestOpponentTime(const WorldModel& wm, const Eigen::Vector2d& at, doub
                            const AgentParams& p) {
   double best = kNever_s;
   for (const auto& o : wm.opponents) {
-    best = std::min(best, playerTimeTo(o.pos_m, o.vel_mps, at,
-                                       p.players.opponentReach_m + extraReach, p.body));
+    best = std::min(
+        best, playerTimeTo(o.pos_m, o.vel_mps, at, p.players.opponentReach_m + extraReach, p.body));
   }
   return best;
 }
@@ -93,7 +96,8 @@ PassCandidateTrace canPass(const WorldModel& wm, const PlayerBelief& receiver,
   const double dir = std::atan2(d.y(), d.x());
   out.t1_s = timeBehindBall(wm, dir, p) + type.behindError_m / p.body.maxSpeed_mps;
   out.t2_s = nearestOpponentTime(wm, wm.ballPos(), 0.0, p);
-  const BallState launch = launchedBall(wm.ballPos(), dir, out.shot.elevation_rad, out.shot.power, p);
+  const BallState launch =
+      launchedBall(wm.ballPos(), dir, out.shot.elevation_rad, out.shot.power, p);
   const auto path = pathPoints(launch, receiver.pos_m, out.t1_s, type, p);
   out.ballTime_s = path.empty() ? kNever_s : path.back().ballTime_s - out.t1_s;
   double minMargin = out.t2_s - out.t1_s;
@@ -101,14 +105,14 @@ PassCandidateTrace canPass(const WorldModel& wm, const PlayerBelief& receiver,
     out.opponents.push_back(checkOpponent(o, path, type, request.maxPassError_rad, p));
     minMargin = std::min(minMargin, out.opponents.back().t_s - out.opponents.back().t1_s);
   }
-  out.receiverMargin_s = nearestOpponentTime(wm, receiver.pos_m, type.E1_m, p) + p.players.reaction_s -
-                         (out.t1_s + out.ballTime_s);
+  out.receiverMargin_s = nearestOpponentTime(wm, receiver.pos_m, type.E1_m, p) +
+                         p.players.reaction_s - (out.t1_s + out.ballTime_s);
   // 0 with a full Secure-pass margin to spare, 0.5 at a dead heat, 1 a Secure Time too late.
   out.risk = std::clamp(0.5 - minMargin / (2.0 * p.pass.secure.secureTime_s), 0.0, 1.0);
   const bool intercepted = std::any_of(out.opponents.begin(), out.opponents.end(),
                                        [](const PassOpponentTrace& o) { return o.intercepts; });
-  out.refusal = out.t1_s >= out.t2_s ? Refusal::OpponentFirstToBall
-                : intercepted        ? Refusal::Intercepted
+  out.refusal = out.t1_s >= out.t2_s                       ? Refusal::OpponentFirstToBall
+                : intercepted                              ? Refusal::Intercepted
                 : out.receiverMargin_s < type.secureTime_s ? Refusal::ReceiverPressed
                                                            : Refusal::Accepted;
   out.ok = out.refusal == Refusal::Accepted;
@@ -131,7 +135,8 @@ PassTrace evaluatePasses(const WorldModel& wm, const PassChooser& choose, const 
       continue;
     }
     const auto& b = out.candidates[static_cast<std::size_t>(out.chosen)];
-    if (c.risk < b.risk - 1e-9 || (std::abs(c.risk - b.risk) <= 1e-9 && c.target_m.x() > b.target_m.x())) {
+    if (c.risk < b.risk - 1e-9 ||
+        (std::abs(c.risk - b.risk) <= 1e-9 && c.target_m.x() > b.target_m.x())) {
       out.chosen = static_cast<int>(i);
     }
   }

@@ -12,7 +12,7 @@ namespace scorpius::agent {
 namespace {
 
 constexpr double kElevationStep_rad = 5.0 * std::numbers::pi / 180.0;
-constexpr int kPowerBisections = 18;
+constexpr int kPowerBisections = 14;  // 100 / 2^14: 0.006 power units
 
 struct Blocker {
   double along_m;  // distance from the ball along the path
@@ -93,10 +93,9 @@ ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest&
   const auto blockers = blockersOnPath(wm, ball, request.target_m, p);
   bool foundMin = false;
   for (double elev = 0.0; elev <= p.body.maxKickDegree_rad + 1e-9; elev += kElevationStep_rad) {
-    const double power = request.fullPower
-                             ? p.body.maxKickForce
-                             : powerFor(ball, dir, elev, out.distance_m,
-                                        request.arrivalSpeed_mps, p);
+    const double power =
+        request.fullPower ? p.body.maxKickForce
+                          : powerFor(ball, dir, elev, out.distance_m, request.arrivalSpeed_mps, p);
     const BallState s = launchedBall(ball, dir, elev, std::min(power, p.body.maxKickForce), p);
     if (!clearsBlockers(s, blockers, p)) continue;
     if (!foundMin) out.minElevation_rad = elev;

@@ -15,7 +15,9 @@ struct ToField {
   [[nodiscard]] double a(double own_rad) const { return angleToField(side, own_rad); }
 };
 
-void mirror(const ToField& f, ShootToPositionTrace& s) { s.target_m = f.p(s.target_m); }
+void mirror(const ToField& f, ShootToPositionTrace& s) {
+  s.target_m = f.p(s.target_m);
+}
 
 void mirror(const ToField& f, PassTrace& pass) {
   for (auto& c : pass.candidates) {

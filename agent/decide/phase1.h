@@ -12,10 +12,10 @@
 namespace scorpius::agent {
 
 struct Phase1Inputs {
-  FieldRect markArea;                   // our strategic area (part 2's formation), own frame
+  FieldRect markArea;  // our strategic area (part 2's formation), own frame
   MarkMode markMode = MarkMode::Player;
-  PassChooser choosePass;               // pass type per receiver; Secure for all when empty
-  double dribbleDirection_rad = 0.0;    // own frame; 0 = towards their goal
+  PassChooser choosePass;             // pass type per receiver; Secure for all when empty
+  double dribbleDirection_rad = 0.0;  // own frame; 0 = towards their goal
 };
 
 struct Phase1Result {  // own-side frame

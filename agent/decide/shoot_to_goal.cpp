@@ -11,9 +11,9 @@ namespace scorpius::agent {
 namespace {
 
 constexpr double kPathStep_m = 0.5;
-constexpr double kEnoughDt_s = 0.5;      // a target this safe is as good as any safer one
+constexpr double kEnoughDt_s = 0.5;       // a target this safe is as good as any safer one
 constexpr double kCentreWeight_s = 0.05;  // dt worth giving up for the middle of the goal
-constexpr double kGoalieSearch_m = 4.0;  // an unnumbered keeper: the opponent this near the goal
+constexpr double kGoalieSearch_m = 4.0;   // an unnumbered keeper: the opponent this near the goal
 
 const PlayerBelief* findGoalie(const WorldModel& wm) {
   if (const PlayerBelief* g = wm.opponentGoalie()) return g;
@@ -46,9 +46,12 @@ void timeAgainstGoalie(const PlayerBelief* goalie, const BallState& shot, double
     const auto tbi = ball::timeToCover(shot, s, p.ballModel);
     if (!tbi) break;
     const double tb_i = *tbi + p.body.kickDelay_s;
-    const double tg_i = p.players.reaction_s +
-                        playerTimeTo(goalie->pos_m, goalie->vel_mps, from + s * u,
-                                     p.players.goalieReach_m, p.body);
+    const double gap =
+        std::max(0.0, (from + s * u - goalie->pos_m).norm() - p.players.goalieReach_m);
+    if (p.players.reaction_s + gap / p.body.maxSpeed_mps - (tb_i + t.Tr_s) >= t.dt_s) continue;
+    const double tg_i =
+        p.players.reaction_s +
+        playerTimeTo(goalie->pos_m, goalie->vel_mps, from + s * u, p.players.goalieReach_m, p.body);
     const double dt_i = tg_i - (tb_i + t.Tr_s);
     if (dt_i < t.dt_s) {
       t.dt_s = dt_i;

@@ -73,8 +73,8 @@ double timeBehindBall(const WorldModel& wm, double direction_rad, const AgentPar
   const Eigen::Vector2d rel = wm.me.pos_m - ball;
   double path = (behind - wm.me.pos_m).norm();
   if (rel.norm() > 1e-6) {
-    const double off = std::abs(wrapAngle(std::atan2(rel.y(), rel.x()) -
-                                          (direction_rad + std::numbers::pi)));
+    const double off =
+        std::abs(wrapAngle(std::atan2(rel.y(), rel.x()) - (direction_rad + std::numbers::pi)));
     if (off > kStraightApproach_rad) {
       // Out to the circle, round it, and in to the kick point.
       path = std::max(0.0, rel.norm() - kDetourRadius_m) +

@@ -19,7 +19,7 @@ struct KickOrder {
 };
 
 struct Action {
-  std::optional<Eigen::Vector3d> drive;        // force vector in power units, own-side frame
+  std::optional<Eigen::Vector3d> drive;  // force vector in power units, own-side frame
   std::optional<KickOrder> kick;
   std::optional<Eigen::Vector2d> panTilt_rad;  // relative change (pan, tilt)
   std::optional<std::string> say;

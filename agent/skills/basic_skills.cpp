@@ -20,8 +20,9 @@ void kick(Action& a, double elevation_rad, double power, const BodyParams& body)
 }
 
 void panTilt(Action& a, double dPan_rad, double dTilt_rad, const BodyParams& body) {
-  a.panTilt_rad = Eigen::Vector2d(std::clamp(dPan_rad, -body.maxPanAngle_rad, body.maxPanAngle_rad),
-                                  std::clamp(dTilt_rad, -body.maxTiltAngle_rad, body.maxTiltAngle_rad));
+  a.panTilt_rad =
+      Eigen::Vector2d(std::clamp(dPan_rad, -body.maxPanAngle_rad, body.maxPanAngle_rad),
+                      std::clamp(dTilt_rad, -body.maxTiltAngle_rad, body.maxTiltAngle_rad));
 }
 
 void say(Action& a, std::string_view message) {
@@ -33,8 +34,8 @@ void catchBall(Action& a, const WorldModel& wm) {
 }
 
 void beam(Action& a, const WorldModel& wm, const Eigen::Vector2d& pos_m, double rot_rad) {
-  const bool allowed = wm.playMode == PlayMode::BeforeKickOff || wm.playMode == PlayMode::GoalLeft ||
-                       wm.playMode == PlayMode::GoalRight;
+  const bool allowed = wm.playMode == PlayMode::BeforeKickOff ||
+                       wm.playMode == PlayMode::GoalLeft || wm.playMode == PlayMode::GoalRight;
   if (allowed) a.beam = Eigen::Vector3d(pos_m.x(), pos_m.y(), rot_rad);
 }
 

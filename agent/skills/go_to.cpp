@@ -19,11 +19,12 @@ double driveTo(Action& a, const WorldModel& wm, const Eigen::Vector2d& target_m,
   const double dist = err.norm();
   const double brake = kBrakeMargin * dist / b.driveTimeConstant_s + arriveSpeed_mps;
   const double speed = std::min({maxSpeed_mps, b.maxSpeed_mps, brake});
-  const Eigen::Vector2d want = dist > 1e-6 ? Eigen::Vector2d(err / dist * speed)
-                                           : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d want =
+      dist > 1e-6 ? Eigen::Vector2d(err / dist * speed) : Eigen::Vector2d::Zero();
   const Eigen::Vector2d v = wm.me.vel_mps;
   const double perPower = b.maxSpeed_mps / b.maxDrivePower;  // terminal speed per power unit
-  const Eigen::Vector2d force = (want + (want - v) * (b.driveTimeConstant_s / kResponse_s)) / perPower;
+  const Eigen::Vector2d force =
+      (want + (want - v) * (b.driveTimeConstant_s / kResponse_s)) / perPower;
   drive(a, Eigen::Vector3d(force.x(), force.y(), 0.0), b);
   return dist;
 }

@@ -11,8 +11,8 @@ namespace scorpius::agent {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kCircle_m = 0.6;            // radius at which we walk round the ball
-constexpr double kCircleStep_rad = 50 * kDeg;  // how far round the circle each waypoint lies
+constexpr double kCircle_m = 0.6;                // radius at which we walk round the ball
+constexpr double kCircleStep_rad = 50 * kDeg;    // how far round the circle each waypoint lies
 constexpr double kBackToBehind_rad = 60 * kDeg;  // GoAround -> GoBehind below this
 constexpr double kBackToAround_rad = 75 * kDeg;  // GoBehind -> GoAround above this
 constexpr double kReachMargin_m = 0.01;
@@ -20,17 +20,24 @@ constexpr double kWalkInAngle_rad = 15 * kDeg;
 constexpr double kArrive_mps = 0.25;
 constexpr int kWaitKickCycles = 4;  // the kick acts 3 cycles after the command (§5.5.3)
 
-double bearing(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
+double bearing(const Eigen::Vector2d& v) {
+  return std::atan2(v.y(), v.x());
+}
 
 }  // namespace
 
 std::string_view stateName(KickToSkill::State s) {
   switch (s) {
-    case KickToSkill::State::GoAround: return "GoAround";
-    case KickToSkill::State::GoBehind: return "GoBehind";
-    case KickToSkill::State::Kick: return "Kick";
-    case KickToSkill::State::WaitKick: return "WaitKick";
-    case KickToSkill::State::Done: return "Done";
+    case KickToSkill::State::GoAround:
+      return "GoAround";
+    case KickToSkill::State::GoBehind:
+      return "GoBehind";
+    case KickToSkill::State::Kick:
+      return "Kick";
+    case KickToSkill::State::WaitKick:
+      return "WaitKick";
+    case KickToSkill::State::Done:
+      return "Done";
   }
   return "Done";
 }
@@ -50,11 +57,16 @@ void KickToSkill::run(const WorldModel& wm, const KickToOrder& order, const Agen
                       Action& a, std::vector<SkillTrace>& path) {
   auto step = [&](State s) {
     switch (s) {
-      case State::GoAround: return goAround(wm, order, p, a);
-      case State::GoBehind: return goBehind(wm, order, p, a);
-      case State::Kick: return doKick(wm, order, p, a);
-      case State::WaitKick: return waitKick(p, a);
-      case State::Done: break;
+      case State::GoAround:
+        return goAround(wm, order, p, a);
+      case State::GoBehind:
+        return goBehind(wm, order, p, a);
+      case State::Kick:
+        return doKick(wm, order, p, a);
+      case State::WaitKick:
+        return waitKick(p, a);
+      case State::Done:
+        break;
     }
     return State::Done;
   };
@@ -94,8 +106,8 @@ KickToSkill::State KickToSkill::goBehind(const WorldModel& wm, const KickToOrder
   // Lined up: keep walking in at kArrive_mps, so the kick reach (a few cm before the ball)
   // comes quickly; the kick then fires before we would touch the ball.
   const double arrive = off <= kWalkInAngle_rad ? kArrive_mps : 0.0;
-  driveTo(a, wm, behindBallPoint(ball, dir, p.shoot.behindDistance_m), p,
-          p.body.maxSpeed_mps, arrive);
+  driveTo(a, wm, behindBallPoint(ball, dir, p.shoot.behindDistance_m), p, p.body.maxSpeed_mps,
+          arrive);
   return State::GoBehind;
 }
 

@@ -23,7 +23,8 @@ std::optional<std::string> goalieAlert(const WorldModel& wm, const AgentParams& 
   m.kind = SayMessage::Kind::Opponents;
   m.sender = wm.self.unum;
   m.observed_s = wm.gameTime_s;
-  const auto n = std::min<std::size_t>(near.size(), static_cast<std::size_t>(p.say.maxAlertOpponents));
+  const auto n =
+      std::min<std::size_t>(near.size(), static_cast<std::size_t>(p.say.maxAlertOpponents));
   for (std::size_t i = 0; i < n; ++i) m.opponents.push_back({near[i]->id.unum, near[i]->pos_m});
   return encodeSay(m);
 }

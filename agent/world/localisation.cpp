@@ -22,8 +22,8 @@ double bearingSpread(const std::vector<Pair>& pairs) {
   double spread = 0.0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     for (std::size_t j = i + 1; j < pairs.size(); ++j) {
-      const double d = std::remainder(pairs[i].bearing_rad - pairs[j].bearing_rad,
-                                      2.0 * std::numbers::pi);
+      const double d =
+          std::remainder(pairs[i].bearing_rad - pairs[j].bearing_rad, 2.0 * std::numbers::pi);
       spread = std::max(spread, std::abs(d));
     }
   }
@@ -51,8 +51,7 @@ double procrustesYaw(const std::vector<Pair>& pairs) {
 
 }  // namespace
 
-std::optional<Eigen::Vector3d> landmarkPosition(std::string_view name,
-                                                const FieldGeometry& field) {
+std::optional<Eigen::Vector3d> landmarkPosition(std::string_view name, const FieldGeometry& field) {
   if (name.size() != 3) return std::nullopt;
   const double x = name[2] == 'L' ? -field.halfLength() : (name[2] == 'R' ? field.halfLength() : 0);
   if (x == 0.0) return std::nullopt;

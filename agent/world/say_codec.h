@@ -27,12 +27,12 @@ struct HeardOpponent {
 struct SayMessage {
   enum class Kind : char { Ball = 'B', Opponents = 'O' };
   Kind kind = Kind::Ball;
-  int sender = 0;                // unum 1..11
-  double observed_s = 0.0;       // game time of the sender's observation
+  int sender = 0;           // unum 1..11
+  double observed_s = 0.0;  // game time of the sender's observation
   Eigen::Vector2d ballPos_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d ballVel_mps = Eigen::Vector2d::Zero();
   Eigen::Vector2d senderPos_m = Eigen::Vector2d::Zero();
-  int marking = 0;               // opponent unum the sender marks, 0 for none
+  int marking = 0;                       // opponent unum the sender marks, 0 for none
   std::vector<HeardOpponent> opponents;  // at most 3
 };
 

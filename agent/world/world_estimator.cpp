@@ -11,8 +11,8 @@ namespace scorpius::agent {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kSelfJump_m = 1.0;    // a larger jump of our fix is a beam or a referee move
-constexpr double kBallJump_m = 0.6;    // ... of the ball: a kick, a catch or a drop
+constexpr double kSelfJump_m = 1.0;  // a larger jump of our fix is a beam or a referee move
+constexpr double kBallJump_m = 0.6;  // ... of the ball: a kick, a catch or a drop
 constexpr double kPlayerJump_m = 2.0;
 constexpr double kRestartAfter_s = 0.5;  // filters restart from a measurement this much newer
 constexpr double kPlayerCoast_s = 1.0;   // unseen players' velocities decay with this constant
@@ -184,12 +184,12 @@ void WorldEstimator::updateBall(const protocol::Vision& v, double /*dt_s*/) {
                        (seen - b.state.pos_m).norm() > kBallJump_m;
   if (restart) {
     const bool recent = lastBallUpdate_s_ >= 0 && dt > 1e-6 && dt <= kRestartAfter_s;
-    b.state.vel_mps = recent ? Eigen::Vector3d((seen - lastBallMeasured_) / dt)
-                             : Eigen::Vector3d::Zero();
+    b.state.vel_mps =
+        recent ? Eigen::Vector3d((seen - lastBallMeasured_) / dt) : Eigen::Vector3d::Zero();
     b.state.pos_m = seen;
   } else {
-    alphaBeta(b.state.pos_m, b.state.vel_mps, seen, params_.world.ballAlpha,
-              params_.world.ballBeta, dt);
+    alphaBeta(b.state.pos_m, b.state.vel_mps, seen, params_.world.ballAlpha, params_.world.ballBeta,
+              dt);
   }
   clampNorm(b.state.vel_mps, params_.world.maxBallSpeed_mps);
   // Vision noise makes a rolling ball look airborne; a ball near the ground rolls.
@@ -226,8 +226,7 @@ void WorldEstimator::updatePlayers(const protocol::Vision& v) {
       b->pos_m = own;
       b->vel_mps.setZero();
     } else {
-      alphaBeta(b->pos_m, b->vel_mps, own, params_.world.playerAlpha, params_.world.playerBeta,
-                dt);
+      alphaBeta(b->pos_m, b->vel_mps, own, params_.world.playerAlpha, params_.world.playerBeta, dt);
       clampNorm(b->vel_mps, params_.world.maxPlayerSpeed_mps);
     }
     b->lastSeen_s = wm_.serverTime_s;
@@ -258,7 +257,8 @@ void WorldEstimator::applyHeard(const protocol::HeardMessage& h) {
     b->source = BeliefSource::Heard;
   };
   if (msg->kind == SayMessage::Kind::Opponents) {
-    for (const auto& o : msg->opponents) fill(wm_.opponents, opposite(wm_.self.side), o.unum, o.pos_m);
+    for (const auto& o : msg->opponents)
+      fill(wm_.opponents, opposite(wm_.self.side), o.unum, o.pos_m);
     return;
   }
   fill(wm_.teammates, wm_.self.side, msg->sender, msg->senderPos_m);
@@ -282,8 +282,8 @@ void WorldEstimator::ageBeliefs() {
     return base * std::exp2(-age / w.confidenceHalfLife_s);
   };
   if (wm_.ball.known()) {
-    wm_.ball.confidence = std::min(wm_.ball.confidence,
-                                   confidenceOf(wm_.ball.source, wm_.ball.lastSeen_s));
+    wm_.ball.confidence =
+        std::min(wm_.ball.confidence, confidenceOf(wm_.ball.source, wm_.ball.lastSeen_s));
     if (wm_.serverTime_s - wm_.ball.lastSeen_s > w.forgetAfter_s) wm_.ball = BallBelief{};
   }
   for (auto* list : {&wm_.teammates, &wm_.opponents}) {

@@ -15,9 +15,15 @@ const PlayerBelief* find(const std::vector<PlayerBelief>& list, int unum) {
 
 }  // namespace
 
-const PlayerBelief* WorldModel::opponentGoalie() const { return find(opponents, 1); }
-const PlayerBelief* WorldModel::teammate(int unum) const { return find(teammates, unum); }
-const PlayerBelief* WorldModel::opponent(int unum) const { return find(opponents, unum); }
+const PlayerBelief* WorldModel::opponentGoalie() const {
+  return find(opponents, 1);
+}
+const PlayerBelief* WorldModel::teammate(int unum) const {
+  return find(teammates, unum);
+}
+const PlayerBelief* WorldModel::opponent(int unum) const {
+  return find(opponents, unum);
+}
 
 Eigen::Vector3d WorldModel::ballFromMe(double maxAge_s) const {
   if (ball.relativeSeen_s >= 0.0 && serverTime_s - ball.relativeSeen_s <= maxAge_s) {

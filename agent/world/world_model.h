@@ -27,17 +27,17 @@ struct SelfBelief {
   Eigen::Vector2d vel_mps = Eigen::Vector2d::Zero();
   double panWorld_rad = 0.0;  // camera pan in WORLD axes (the static vision frame), wrapped
   double tilt_rad = 0.0;
-  double pendingPan_rad = 0.0;   // commanded but not yet in the percepts (2 cycles, §5.5.6)
+  double pendingPan_rad = 0.0;  // commanded but not yet in the percepts (2 cycles, §5.5.6)
   double pendingTilt_rad = 0.0;
-  double lastFix_s = -1.0;    // server time of the last position fix
+  double lastFix_s = -1.0;  // server time of the last position fix
   bool fixFromLandmarks = false;
   int landmarksUsed = 0;
 };
 
 struct BallBelief {
-  BallState state;             // own-side frame
-  double lastSeen_s = -1.0;    // server time of the last measurement (seen or heard)
-  double confidence = 0.0;     // 0 unknown .. 1 seen this cycle
+  BallState state;           // own-side frame
+  double lastSeen_s = -1.0;  // server time of the last measurement (seen or heard)
+  double confidence = 0.0;   // 0 unknown .. 1 seen this cycle
   BeliefSource source = BeliefSource::None;
   // Ball minus camera as last seen, advanced by both velocities since: exact to the vision
   // noise (0.1 % of the distance) where the absolute position also carries our own
@@ -58,11 +58,11 @@ struct PlayerBelief {
 };
 
 struct WorldModel {
-  PlayerId self;               // side and unum once the server has assigned them
+  PlayerId self;  // side and unum once the server has assigned them
   std::string teamName;
-  Cycle cycle = 0;             // percepts received
-  double serverTime_s = 0.0;   // (time (now ...))
-  double gameTime_s = 0.0;     // GS t
+  Cycle cycle = 0;            // percepts received
+  double serverTime_s = 0.0;  // (time (now ...))
+  double gameTime_s = 0.0;    // GS t
   PlayMode playMode = PlayMode::BeforeKickOff;
   int scoreOwn = 0, scoreTheirs = 0;
   FieldGeometry field;

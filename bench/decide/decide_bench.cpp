@@ -25,8 +25,7 @@ constexpr double kRad = 180.0 / 3.141592653589793;
 
 protocol::Polar polarTo(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   const Eigen::Vector3d d = to - from;
-  return {d.norm(), std::atan2(d.y(), d.x()) * kRad,
-          std::atan2(d.z(), d.head<2>().norm()) * kRad};
+  return {d.norm(), std::atan2(d.y(), d.x()) * kRad, std::atan2(d.z(), d.head<2>().norm()) * kRad};
 }
 
 // Cycle i of a synthetic match seen by left #6 at midfield: everything drifts a little.
@@ -45,7 +44,8 @@ std::string perceptText(int i) {
     const bool mate = k < 10;
     const double x = (mate ? -12.0 : 12.0) + (k % 10) * 2.2 * (mate ? 1 : -1) + std::sin(t + k);
     const double y = -8.0 + 1.6 * (k % 10) + std::cos(t * 0.7 + k);
-    protocol::SeenPlayer sp{mate ? "Scorpius" : "Other", mate ? (k < 5 ? k + 1 : k + 2) : k - 9,
+    protocol::SeenPlayer sp{mate ? "Scorpius" : "Other",
+                            mate ? (k < 5 ? k + 1 : k + 2) : k - 9,
                             {{"", polarTo(cam, {x, y, 0.22})}}};
     if (std::abs(wrapAngle(std::atan2(y - cam.y(), x - cam.x()))) < 1.57) v.players.push_back(sp);
   }

@@ -19,3 +19,7 @@ scorpius_test(agent_world_sim_tests
     sim_harness.cpp
     sim_skills_test.cpp
   DEPS agent sim)
+
+# Reproduces the paper's Fig. 1 from the real monitor fixture: docs/figures/ball_prediction.png.
+add_executable(ball_prediction_figure ball_prediction_figure.cpp)
+target_link_libraries(ball_prediction_figure PRIVATE agent_world_fixtures PNG::PNG)

@@ -103,7 +103,11 @@ TEST(CanPass, AcceptsTheOpenPassAndTheTypeDecidesABorderlineOne) {
   EXPECT_TRUE(canPass(wm, wm.teammates[0], {PassType::Risky, 0.0}, p).ok);
   EXPECT_FALSE(canPass(wm, wm.teammates[0], {PassType::Secure, 0.0}, p).ok);
   const PassTrace all = evaluatePasses(
-      wm, [](const PlayerBelief&) { return PassRequest{PassType::Risky, 0.0}; }, p);
+      wm,
+      [](const PlayerBelief&) {
+        return PassRequest{PassType::Risky, 0.0};
+      },
+      p);
   ASSERT_EQ(all.candidates.size(), 1u);
   EXPECT_EQ(all.chosen, 0);
 }
@@ -149,9 +153,9 @@ TEST(CanDribble, RefusesWhenAnOpponentWinsTheRaceToTheDribbledBall) {
 
 TEST(FindOpponentToMark, PicksTheUnmarkedOpponentInTheArea) {
   WorldModel wm = scenario({-9.0, 0.0}, {0.0, 3.0});
-  addOpponent(wm, 9, {-8.0, 2.0});   // in the area, free
-  addOpponent(wm, 7, {-6.0, -1.0});  // in the area, more dangerous, but a teammate is on him
-  addOpponent(wm, 10, {-11.5, 0.0}); // the most dangerous, but outside our area
+  addOpponent(wm, 9, {-8.0, 2.0});    // in the area, free
+  addOpponent(wm, 7, {-6.0, -1.0});   // in the area, more dangerous, but a teammate is on him
+  addOpponent(wm, 10, {-11.5, 0.0});  // the most dangerous, but outside our area
   addTeammate(wm, 4, {-6.3, -1.2});
   const FieldRect area{{-10.0, -5.0}, {-2.0, 5.0}};
   const AgentParams p;
@@ -161,7 +165,8 @@ TEST(FindOpponentToMark, PicksTheUnmarkedOpponentInTheArea) {
   ASSERT_EQ(m.candidates.size(), 2u);
   EXPECT_TRUE(m.candidates[1].alreadyMarked);
   // Mark player: MarkSecureDistance from him towards the ball.
-  EXPECT_NEAR((m.markPoint_m - Eigen::Vector2d(-8.0, 2.0)).norm(), p.mark.markSecureDistance_m, 1e-9);
+  EXPECT_NEAR((m.markPoint_m - Eigen::Vector2d(-8.0, 2.0)).norm(), p.mark.markSecureDistance_m,
+              1e-9);
   EXPECT_GT(m.markPoint_m.x(), -8.0);
   // Mark ball: towards our goal instead.
   const MarkTrace mb = findOpponentToMark(wm, area, MarkMode::Ball, p);

@@ -60,9 +60,9 @@ TEST(Localisation, LandmarkFitMatchesTheServersMyposOnTheRealCapture) {
     }
   }
   EXPECT_GE(fixes, 140);
-  EXPECT_GE(yaws, 140);                  // four landmarks spread over 60 degrees
-  EXPECT_LT(worst, 0.03);                // metres, against the server's own mypos
-  EXPECT_LT(worstYaw, 0.3 * kDeg);       // the pan recovered from the landmarks alone
+  EXPECT_GE(yaws, 140);             // four landmarks spread over 60 degrees
+  EXPECT_LT(worst, 0.03);           // metres, against the server's own mypos
+  EXPECT_LT(worstYaw, 0.3 * kDeg);  // the pan recovered from the landmarks alone
 }
 
 TEST(Localisation, GoalPostsAreWhereTheReferenceSays) {

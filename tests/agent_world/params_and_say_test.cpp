@@ -19,6 +19,8 @@ TEST(AgentParams, TheShippedFileHasEveryKeyAndLoads) {
   EXPECT_NEAR(p->dribble.secureDribbleAngle_rad, std::numbers::pi / 6, 1e-9);  // 30 deg in file
   EXPECT_EQ(p->shoot.goalTargets, 7);
   EXPECT_NEAR(p->ballModel.rollingDecay_per_s, 1.06, 1e-12);
+  // The file and the struct's defaults tell the same story: a tuned value goes into both.
+  EXPECT_EQ(writeAgentParams(*p), writeAgentParams(AgentParams{}));
 }
 
 TEST(AgentParams, WriterAndReaderAreInverse) {
@@ -64,7 +66,7 @@ TEST(SayCodec, BallMessageRoundTripsWithin20ServerSafeCharacters) {
   const std::string text = encodeSay(m);
   EXPECT_LE(text.size(), kMaxSayLength);
   EXPECT_TRUE(protocol::isValidSayMessage(text));  // the server's own rule (section 4.6)
-  const auto back = decodeSay(text, 123.52);        // heard two cycles later
+  const auto back = decodeSay(text, 123.52);       // heard two cycles later
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->sender, 7);
   EXPECT_NEAR(back->observed_s, 123.46, 1e-9);
@@ -92,8 +94,8 @@ TEST(SayCodec, GoalieAlertCarriesThreeOpponentsAndUnwrapsTheCycleCounter) {
 }
 
 TEST(SayCodec, RejectsWhatIsNotOurs) {
-  EXPECT_FALSE(decodeSay("hello50", 1.0).has_value());   // the Nao fixture's message
-  EXPECT_FALSE(decodeSay("sphere", 1.0).has_value());    // the sphere fixture's message
+  EXPECT_FALSE(decodeSay("hello50", 1.0).has_value());  // the Nao fixture's message
+  EXPECT_FALSE(decodeSay("sphere", 1.0).has_value());   // the sphere fixture's message
   EXPECT_FALSE(decodeSay("B7", 1.0).has_value());
   EXPECT_FALSE(decodeSay("B0000000000000000", 1.0).has_value());  // sender 0
 }

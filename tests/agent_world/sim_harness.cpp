@@ -15,7 +15,8 @@ sim::MatchServerConfig quietConfig() {
 
 }  // namespace
 
-SimHarness::SimHarness(std::uint64_t seed) : server_(sim::defaultSimParams(), seed, quietConfig()) {}
+SimHarness::SimHarness(std::uint64_t seed)
+    : server_(sim::defaultSimParams(), seed, quietConfig()) {}
 
 SimPlayer& SimHarness::addPlayer(const std::string& team, int unum,
                                  std::function<void(const WorldModel&, Action&)> decide) {

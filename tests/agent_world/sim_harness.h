@@ -29,8 +29,8 @@ class SimHarness {
 
   SimPlayer& addPlayer(const std::string& team, int unum,
                        std::function<void(const WorldModel&, Action&)> decide);
-  void cycle();                       // one server cycle and every agent's answer
-  bool cyclesUntilReady(int maxCycles);  // runs until every agent finished its handshake
+  void cycle();                               // one server cycle and every agent's answer
+  bool cyclesUntilReady(int maxCycles);       // runs until every agent finished its handshake
   void trainer(const std::string& commands);  // (ball ...), (agent ...), (playMode ...)
 
   [[nodiscard]] const sim::SimState& truth() const { return server_.state(); }

@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <random>
 #include <sstream>
 
@@ -22,8 +20,9 @@ namespace {
 
 std::string place(double bx, double by, int unum, double ax, double ay) {
   std::ostringstream s;
-  s << "(playMode PlayOn)(ball (pos " << bx << ' ' << by << " 0.042)(vel 0 0 0))(agent (team Left)(unum "
-    << unum << ")(pos " << ax << ' ' << ay << " 0.22))";
+  s << "(playMode PlayOn)(ball (pos " << bx << ' ' << by
+    << " 0.042)(vel 0 0 0))(agent (team Left)(unum " << unum << ")(pos " << ax << ' ' << ay
+    << " 0.22))";
   return s.str();
 }
 
@@ -42,11 +41,6 @@ struct Shooter {
                            .value_or(KickToOrder{wm.theirGoal(), p->body.maxKickForce, 0.0});
     if (skill.state() == KickToSkill::State::Done) skill.reset();
     skill.run(wm, order, *p, a, path);
-    if (a.kick && std::getenv("P1DEBUG")) {
-      std::fprintf(stderr, "KICK t%.2f me(%.3f,%.3f) ball(%.3f,%.3f) target(%.2f,%.2f) off%.2f\n", wm.serverTime_s,
-                   wm.me.pos_m.x(), wm.me.pos_m.y(), wm.ballPos().x(), wm.ballPos().y(), order.target_m.x(),
-                   order.target_m.y(), offKickLine(wm, order.target_m) * 57.3);
-    }
   }
 };
 
@@ -74,19 +68,14 @@ TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelE
     for (int c = 0; c < 1000 && !scored; ++c) {
       h.cycle();
       for (std::size_t e = before; e < h.events().size(); ++e) {
-        scored = scored || (h.events()[e].kind == sim::EventKind::Goal && h.events()[e].side == Side::Left);
+        scored = scored ||
+                 (h.events()[e].kind == sim::EventKind::Goal && h.events()[e].side == Side::Left);
       }
       const WorldModel& wm = me.world->model();
       const sim::AgentBody* truth = h.body(Side::Left, 9);
-      if (std::getenv("P1DEBUG") && trial == std::atoi(std::getenv("P1DEBUG")) && c % 10 == 0 && truth) {
-        std::fprintf(stderr, "c%d t%.2f pm%d me(%.2f,%.2f) true(%.2f,%.2f) ball(%.2f,%.2f,%.2f) true(%.2f,%.2f,%.2f) src%d st%s pan%.1f\n", c, wm.serverTime_s,
-                     int(wm.playMode), wm.me.pos_m.x(), wm.me.pos_m.y(), truth->pos_m.x(), truth->pos_m.y(),
-                     wm.ball.state.pos_m.x(), wm.ball.state.pos_m.y(), wm.ball.state.pos_m.z(),
-                     h.truth().ball.pos_m.x(), h.truth().ball.pos_m.y(), h.truth().ball.pos_m.z(), int(wm.ball.source),
-                     std::string(stateName(shooter.skill.state())).c_str(), wm.me.panWorld_rad * 57.3);
-      }
       if (c > 10 && truth) selfErr.push_back((wm.me.pos_m - truth->pos_m.head<2>()).norm());
-      if (c > 10 && wm.ball.source == BeliefSource::Seen && wm.serverTime_s - wm.ball.lastSeen_s < 0.07) {
+      if (c > 10 && wm.ball.source == BeliefSource::Seen &&
+          wm.serverTime_s - wm.ball.lastSeen_s < 0.07) {
         ballErr.push_back((wm.ballPos() - h.truth().ball.pos_m.head<2>()).norm());
       }
     }

@@ -17,7 +17,9 @@
 namespace scorpius::agent {
 namespace {
 
-std::string wire(const Action& a) { return protocol::writeEffectors(toEffectors(a, true)); }
+std::string wire(const Action& a) {
+  return protocol::writeEffectors(toEffectors(a, true));
+}
 
 TEST(KickToSkill, OnTheWrongSideItWalksRoundTheBallFirst) {
   WorldModel wm = scenario({1.0, 0.0}, {0.0, 0.0});  // in front of the ball, target at +x
@@ -113,11 +115,11 @@ TEST(BasicSkills, CatchOnlyForTheGoalieWithTheBallInHisArea) {
 
 TEST(BallSkills, ClearsAwayFromTheOpponents) {
   WorldModel wm = scenario({-10.3, 0.0}, {-10.0, 0.0});
-  addOpponent(wm, 9, {-7.0, 0.2});   // straight ahead
-  addOpponent(wm, 10, {-8.0, -3.0}); // ahead to the right
+  addOpponent(wm, 9, {-7.0, 0.2});    // straight ahead
+  addOpponent(wm, 10, {-8.0, -3.0});  // ahead to the right
   const KickToOrder o = clearOrder(wm, AgentParams{});
   EXPECT_GT(o.target_m.y() - wm.ballPos().y(), 1.0);  // to the left, where there is room
-  EXPECT_GT(o.target_m.x(), wm.ballPos().x());         // and forwards
+  EXPECT_GT(o.target_m.x(), wm.ballPos().x());        // and forwards
 }
 
 }  // namespace

@@ -9,4 +9,5 @@ scorpius_test(overlays_tests
           overlays_golden_test.cpp
           ${PROJECT_SOURCE_DIR}/monitor/roboviz_receiver.cpp
           ${PROJECT_SOURCE_DIR}/monitor/trace_receiver.cpp
+          ${PROJECT_SOURCE_DIR}/tests/render/lsan_suppressions.cpp  # OSMesa's one-off state
   DEPS overlay_test_scene overlays protocol render render_io soccer)

@@ -43,6 +43,17 @@ TEST(Layers, ParseNamesFromTheCommandLine) {
       << bad.error().message;
 }
 
+TEST(Layers, ParseFocus) {
+  auto any = parseFocus("7");
+  ASSERT_TRUE(any.ok());
+  EXPECT_EQ(any->unum, 7);
+  EXPECT_EQ(any->side, Side::Unknown);
+  EXPECT_EQ(parseFocus("R11")->side, Side::Right);
+  EXPECT_FALSE(parseFocus("12").ok());
+  EXPECT_FALSE(parseFocus("L").ok());
+  EXPECT_FALSE(parseFocus("7x").ok());
+}
+
 TEST(BuildOverlays, EachLayerAloneEmitsOnlyItsLayer) {
   for (const Layer layer : kAllLayers) {
     if (layer == Layer::RoboViz || layer == Layer::Focus) continue;  // need a scene / a focus
@@ -144,7 +155,7 @@ TEST(Theme, FileEqualsTheBuiltInDefault) {
   auto bad = parseTheme("{\"version\": 1,\n \"colours\": {\"pass_secure\": [0.2, 1.0, 2.0, 1]}}",
                         "t.json");
   ASSERT_FALSE(bad.ok());
-  EXPECT_EQ(bad.error().message, "t.json:2:44: colour channel outside 0..1, found ','");
+  EXPECT_EQ(bad.error().message, "t.json:2:43: colour channel outside 0..1, found ','");
   EXPECT_FALSE(parseTheme("{\"colours\": {\"pass_secur\": [0, 0, 0, 1]}}", "t").ok());
   EXPECT_FALSE(loadTheme("/nonexistent/theme.json").ok());
 }

@@ -80,7 +80,7 @@ TEST_F(OverlayGolden, RoboVizDatagramSet) {
   receiver->feed(referenceTriangle());  // in set L.01.cone: never swapped, so never drawn
   EXPECT_EQ(receiver->counters().droppedDatagrams, 0U);
   const RoboVizScene scene = receiver->snapshot();
-  EXPECT_EQ(scene.shapes.size(), 14U);
+  EXPECT_EQ(scene.shapes.size(), 15U);  // 10 in L.07.*, 5 in L.10.*
   EXPECT_EQ(scene.agentTexts.size(), 2U);
   check(options(LayerSet::only(Layer::RoboViz)), scene, "roboviz");
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <random>
 #include <thread>
 
 #include "monitor/roboviz_receiver.h"
@@ -112,7 +113,8 @@ TEST(RoboVizWire, MalformedDatagramsKeepWhatParsedAndNameTheReason) {
   const Bytes circle = referenceCircle();
   twoThenBad.insert(twoThenBad.end(), circle.begin(), circle.end());
   twoThenBad.insert(twoThenBad.end(), {1, 9, 0});  // unknown shape sub-type 9
-  const Bytes truncated(referenceLine().begin(), referenceLine().begin() + 30);
+  const Bytes line = referenceLine();
+  const Bytes truncated(line.begin(), line.begin() + 30);
   Bytes noTerminator = referenceAnnotation();
   noTerminator.pop_back();
 
@@ -162,8 +164,8 @@ TEST(RoboVizReceiver, LoopbackCountsAndDropsMalformedDatagramsAndKeepsGoing) {
   Bytes bad = referenceLine();
   bad[8] = 'x';
   Bytes oversize;
-  for (int i = 0; i < 10; ++i)
-    oversize.insert(oversize.end(), referenceLine().begin(), referenceLine().end());
+  const Bytes line = referenceLine();
+  for (int i = 0; i < 10; ++i) oversize.insert(oversize.end(), line.begin(), line.end());
   const std::vector<Bytes> sent = {bad, hexBytes("09 09"), referenceCircle(), oversize,
                                    referenceSwapL01()};
   for (const Bytes& b : sent) ASSERT_TRUE(sender->sendTo("127.0.0.1", receiver->port(), b).ok());
@@ -187,6 +189,31 @@ TEST(RoboVizReceiver, LoopbackCountsAndDropsMalformedDatagramsAndKeepsGoing) {
   const auto log = receiver->takeLog();
   ASSERT_GE(log.size(), 2U);
   EXPECT_NE(log[0].find("roboviz:8: bad F6 float"), std::string::npos) << log[0];
+}
+
+}  // namespace
+}  // namespace scorpius::overlays::testing
+
+namespace scorpius::overlays::testing {
+namespace {
+
+// Seeded mutations of valid datagrams: every one decodes to commands or a counted
+// error, never a crash (run under the asan preset to see memory errors).
+TEST(MalformedInput, MutatedDatagramsNeverCrash) {
+  std::mt19937 rng(20261213);
+  const std::vector<Bytes> seeds = everyShapeDatagrams();
+  auto opened = cli::RoboVizReceiver::open({"127.0.0.1", 0});
+  ASSERT_TRUE(opened.ok()) << opened.error().message;
+  cli::RoboVizReceiver& receiver = *opened;
+  for (int i = 0; i < 3000; ++i) {
+    Bytes b = seeds[static_cast<std::size_t>(i) % seeds.size()];
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) b[rng() % b.size()] = static_cast<std::uint8_t>(rng());
+    if (rng() % 3 == 0) b.resize(rng() % b.size());
+    receiver.feed(b);
+  }
+  EXPECT_EQ(receiver.counters().datagrams, 3000U);
+  EXPECT_GT(receiver.counters().droppedDatagrams, 0U);
 }
 
 }  // namespace

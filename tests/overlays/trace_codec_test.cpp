@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "monitor/trace_receiver.h"
@@ -64,6 +65,19 @@ TEST(TraceCodec, ErrorsNameTheOffset) {
   EXPECT_EQ(decodeTrace(badEnum, "f").error().message, "f:4: enum value 7 out of range");
   bytes.push_back(0);
   EXPECT_NE(decodeTrace(bytes).error().message.find("1 trailing bytes"), std::string::npos);
+}
+
+TEST(TraceCodec, MutatedRecordsNeverCrash) {
+  std::mt19937 rng(7);
+  const auto seed = bytesOf(overlayTraces()[9]);
+  int decoded = 0;
+  for (int i = 0; i < 3000; ++i) {
+    auto b = seed;
+    b[4 + rng() % (b.size() - 4)] = static_cast<std::uint8_t>(rng());
+    if (rng() % 4 == 0) b.resize(4 + rng() % (b.size() - 4));
+    decoded += decodeTrace(b).ok() ? 1 : 0;
+  }
+  EXPECT_LT(decoded, 3000);  // counts and enums out of range are caught
 }
 
 TEST(TraceCodec, DatagramsAreTrimmedToTheCap) {

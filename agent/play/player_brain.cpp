@@ -1,0 +1,265 @@
+#include "agent/play/player_brain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "agent/decide/can_dribble.h"
+#include "agent/decide/find_opponent_to_mark.h"
+#include "agent/decide/shoot_to_goal.h"
+#include "agent/play/goalie.h"
+#include "agent/play/set_play.h"
+#include "agent/skills/ball_skills.h"
+#include "agent/skills/basic_skills.h"
+#include "agent/skills/find_ball_skill.h"
+#include "agent/skills/go_to.h"
+#include "agent/skills/mark_skill.h"
+#include "agent/skills/say_skill.h"
+#include "agent/strategy/ball_ownership.h"
+#include "agent/strategy/positioning.h"
+#include "agent/strategy/strategic_area.h"
+#include "agent/strategy/team_frame.h"
+#include "soccer/ball_model.h"
+
+namespace scorpius::agent {
+namespace {
+
+constexpr double kMinPassLever_m = 0.5;  // receivers nearer than this: the error is an angle of
+                                         // at most atan(err / 0.5)
+
+scorpius::PassType toTracePassType(agent::PassType t) {
+  switch (t) {
+    case agent::PassType::Secure:
+      return scorpius::PassType::Secure;
+    case agent::PassType::Normal:
+      return scorpius::PassType::Normal;
+    case agent::PassType::Risky:
+      return scorpius::PassType::Risky;
+  }
+  return scorpius::PassType::Secure;
+}
+
+double freeDistance(const WorldModel& wm, const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& o : wm.opponents) best = std::min(best, (o.pos_m - p).norm());
+  return best;
+}
+
+// Towards the centre of their goal, from the ball.
+double dribbleDirection(const WorldModel& wm) {
+  const Eigen::Vector2d d = wm.theirGoal() - wm.ballPos();
+  return std::atan2(d.y(), d.x());
+}
+
+bool isKick(PlayAction a) {
+  return a == PlayAction::Shoot || a == PlayAction::Pass || a == PlayAction::Dribble ||
+         a == PlayAction::Clear;
+}
+
+}  // namespace
+
+PlayerBrain::PlayerBrain(const PlayAssets& assets, PlaySwitches switches, BrainParams params)
+    : assets_(assets), switches_(switches), params_(params) {}
+
+PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& trace) const {
+  const AgentParams& p = assets_.params;
+  Situation s;
+  std::vector<PlayerSnapshot> ours{{wm.self, wm.me.pos_m, wm.me.vel_mps}};
+  for (const auto& t : wm.teammates) ours.push_back({t.id, t.pos_m, t.vel_mps});
+  std::vector<PlayerSnapshot> all = ours;
+  for (const auto& o : wm.opponents) all.push_back({o.id, o.pos_m, o.vel_mps});
+
+  const double slow = p.dribble.maxBallControllableSpeed_mps;
+  const double t = ball::timeUntilSpeedBelow(wm.ball.state, slow, p.ballModel);
+  BallSnapshot ball{wm.ballPos(), wm.ball.state.vel_mps.head<2>(),
+                    ball::predict(wm.ball.state, t, p.ballModel).pos_m.head<2>(), t};
+  s.controllable_m = ball.controllablePoint_m;
+  const OwnershipParams op{slow, 1.0};
+  const auto nearest = nearestPlayerToBall(ours, ball, op);
+  s.nearest = wm.ball.known() && nearest && nearest->index == 0;
+  const BallOwnership owner = ballOwnership(all, ball, wm.self.side, op);
+  s.ownership = static_cast<int>(owner);
+
+  const FormationSlot& slot = assets_.formation.slot(wm.self.unum);
+  StrategyTrace& st = trace.strategy;
+  st.evaluated = true;
+  if (switches_.strategy) {
+    const StrategyDecision d = assets_.strategy.lookup(ball.pos_m.x(), owner);
+    s.strategyValue = d.value;
+    st.membership = d.memberships;
+    st.chosen = static_cast<int>(d.strategy);
+    const ShiftedArea area =
+        strategicArea(assets_.formation, wm.self.unum, d.value, ball.pos_m, wm.field);
+    s.area = area.area;
+    s.home_m = area.home_m;
+    const double keep = assets_.positioning.lookup(ball.pos_m.x()).forRole(slot.role);
+    s.position_m = strategicPosition(s.area, s.home_m, ball.pos_m, keep);
+  } else {  // the previous version: a static formation, Careful for ever
+    st.membership = {0.0, 1.0, 0.0, 0.0};
+    st.chosen = static_cast<int>(Strategy::Careful);
+    s.area = slot.area;
+    s.home_m = slot.home_m;
+    s.position_m = slot.home_m;
+  }
+  st.crispOutput = s.strategyValue;
+  st.homePosition_m = toFieldFrame(wm.self.side, s.home_m);
+  const FieldRect fieldArea = toFieldFrame(wm.self.side, s.area);
+  st.areaMin_m = fieldArea.min_m;
+  st.areaMax_m = fieldArea.max_m;
+  trace.isNearestToBall = s.nearest;
+  trace.ballOwnership = s.ownership;
+  return s;
+}
+
+Phase1Inputs PlayerBrain::phase1Inputs(const WorldModel& wm, const Situation& s) const {
+  Phase1Inputs in;
+  in.markArea = s.area;
+  in.markMode = s.strategyValue < 0.5 ? MarkMode::Ball : MarkMode::Player;
+  in.dribbleDirection_rad = dribbleDirection(wm);
+  const Eigen::Vector2d ball = wm.ballPos();
+  if (switches_.passType) {
+    in.choosePass = [this, &wm, ball](const PlayerBelief& r) {
+      const double free = std::min(freeDistance(wm, r.pos_m), 6.0);
+      const PassTypeDecision d = assets_.passType.lookup({ball.x(), free});
+      const double lever = std::max((r.pos_m - ball).norm(), kMinPassLever_m);
+      return PassRequest{toTracePassType(d.type), std::atan2(d.maxAllowedPassError_m, lever)};
+    };
+  } else {
+    const double err = params_.baselinePassError_m;
+    in.choosePass = [ball, err](const PlayerBelief& r) {
+      const double lever = std::max((r.pos_m - ball).norm(), kMinPassLever_m);
+      return PassRequest{scorpius::PassType::Normal, std::atan2(err, lever)};
+    };
+  }
+  return in;
+}
+
+void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) {
+  trace = DecisionTrace{};
+  findBall(wm, assets_.params, a, trace.skills);
+  const Situation s = assess(wm, trace);
+  const SetPlay play = setPlayOf(wm.playMode, wm.self.side);
+  const bool goalie = assets_.formation.slot(wm.self.unum).role == Role::Goalie;
+  if (play == SetPlay::Idle || play == SetPlay::Beam) {
+    writePhase1Trace(trace, wm, Phase1Result{}, assets_.params);
+    kicking_ = false;
+    if (play == SetPlay::Idle) {
+      trace.action = "Idle";
+      trace.reason = "game over";
+    } else {
+      const FormationSlot& slot = assets_.formation.slot(wm.self.unum);
+      const Eigen::Vector2d spot = kickOffPosition(slot.home_m, wm.field);
+      if ((wm.me.pos_m - spot).norm() > params_.beamTolerance_m) beam(a, wm, spot, 0.0);
+      trace.action = "Beam";
+      trace.reason = "kick-off position";
+    }
+  } else if (goalie) {
+    playGoalie(wm, s, play != SetPlay::TheirRestart, a, trace);
+  } else {  // our goal kicks are the goalie's
+    const bool goalKick =
+        wm.playMode == PlayMode::GoalKickLeft || wm.playMode == PlayMode::GoalKickRight;
+    playField(wm, s, play != SetPlay::TheirRestart && !goalKick, a, trace);
+  }
+  if (switches_.say) {
+    const int marking = trace.action == "Mark" ? trace.mark.opponent.unum : 0;
+    if (auto msg = chooseSay(wm, marking, assets_.params)) {
+      say(a, *msg);
+      if (a.say) trace.say = *a.say;
+    }
+  }
+}
+
+void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
+                            DecisionTrace& trace) {
+  const AgentParams& p = assets_.params;
+  const bool nearest = mayPlayBall && s.nearest;
+  const bool hasBall = nearest && wm.ballFromMe().head<2>().norm() <= params_.withBallDistance_m;
+  if (hasBall && carryingOn(wm)) {
+    writePhase1Trace(trace, wm, Phase1Result{}, p);
+    ++committedCycles_;
+    trace.action = std::string(playActionName(committed_));
+    trace.reason = "carrying on for " + std::to_string(committedCycles_) + " cycles";
+    trace.checks.push_back({"Commit", true, trace.reason});
+    kick_.run(wm, order_, p, a, trace.skills);
+    return;
+  }
+  const Phase1Inputs inputs = phase1Inputs(wm, s);
+  Phase1Result r;  // only the decision makers the selection can consult this cycle
+  if (hasBall) {
+    r.shoot = shootToGoal(wm, p);
+    r.pass = evaluatePasses(wm, inputs.choosePass, p);
+    if (switches_.dribble) r.dribble = canDribble(wm, inputs.dribbleDirection_rad, p);
+  } else if (switches_.marking && !nearest) {
+    r.mark = findOpponentToMark(wm, inputs.markArea, inputs.markMode, p);
+  }
+  writePhase1Trace(trace, wm, r, p);
+  const SelectionInputs in{wm, r, hasBall, nearest, switches_.dribble, switches_.marking};
+  const Selection sel = selectAction(in, trace.checks);
+  trace.action = std::string(playActionName(sel.action));
+  trace.reason = sel.reason;
+  if (isKick(sel.action)) {
+    kickWith(wm, sel.action, r, a, trace);
+    return;
+  }
+  kicking_ = false;
+  if (sel.action == PlayAction::Intercept) {
+    goTo(wm, s.controllable_m, "Intercept", a, trace);
+  } else if (sel.action == PlayAction::Mark && markOpponent(wm, r.mark, p, a, trace.skills)) {
+    return;
+  } else {
+    goTo(wm, s.position_m, "Position", a, trace);
+  }
+}
+
+void PlayerBrain::playGoalie(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
+                             DecisionTrace& trace) {
+  writePhase1Trace(trace, wm, Phase1Result{}, assets_.params);
+  const bool goalKick = wm.playMode == (wm.self.side == Side::Left ? PlayMode::GoalKickLeft
+                                                                   : PlayMode::GoalKickRight);
+  const GoalieInputs in{wm, assets_.params, mayPlayBall && s.nearest, goalKick};
+  const GoalieAction act = selectGoalieAction(in, trace.checks, trace.reason);
+  trace.action = std::string(kGoalie[static_cast<std::size_t>(act)].name);
+  if (act == GoalieAction::Clear) {
+    kickWith(wm, PlayAction::Clear, Phase1Result{}, a, trace);
+    return;
+  }
+  kicking_ = false;
+  if (act == GoalieAction::Catch) {
+    catchBall(a, wm);
+    trace.skills.push_back({"Catch", "Catch", 0});
+  } else {
+    goTo(wm, guardPoint(wm), "Guard", a, trace);
+  }
+}
+
+void PlayerBrain::kickWith(const WorldModel& wm, PlayAction action, const Phase1Result& r,
+                           Action& a, DecisionTrace& trace) {
+  const AgentParams& p = assets_.params;
+  std::optional<KickToOrder> order;
+  if (action == PlayAction::Shoot) order = shootOrder(r.shoot, p);
+  if (action == PlayAction::Pass) order = passOrder(r.pass);
+  if (action == PlayAction::Dribble) order = dribbleOrder(wm, dribbleDirection(wm), p);
+  if (!order) order = clearOrder(wm, p);
+  if (!kicking_ || kick_.state() == KickToSkill::State::Done) kick_.reset();
+  kick_.run(wm, *order, p, a, trace.skills);
+  kicking_ = true;
+  committed_ = action;
+  order_ = *order;
+  committedBall_m = wm.ballPos();
+  committedCycles_ = 0;
+}
+
+bool PlayerBrain::carryingOn(const WorldModel& wm) const {
+  return kicking_ && kick_.state() != KickToSkill::State::Done &&
+         committedCycles_ < params_.commitCycles &&
+         (wm.ballPos() - committedBall_m).norm() <= params_.commitBallShift_m;
+}
+
+void PlayerBrain::goTo(const WorldModel& wm, const Eigen::Vector2d& target, std::string_view skill,
+                       Action& a, DecisionTrace& trace) const {
+  const double left = agent::driveTo(a, wm, target, assets_.params);
+  trace.skills.push_back({std::string(skill), left > 0.3 ? "Drive" : "Arrived", 0});
+}
+
+}  // namespace scorpius::agent

@@ -1,0 +1,84 @@
+#pragma once
+// PlayerBrain: one player's phase 2 for one cycle. From the world model it works out who is
+// nearest to the ball and who owns it (§IV.A/B), the team strategy (fuzzy, or fixed Careful
+// when switched off), the strategic area and position, runs phase 1 with the fuzzy pass type,
+// selects the action (Fig. 10 lists, the goalie's list, the set plays) and runs the skill
+// that carries it out. Everything it decided goes into the cycle's DecisionTrace.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "agent/decide/phase1.h"
+#include "agent/play/action_selection.h"
+#include "agent/play/play_assets.h"
+#include "agent/skills/action.h"
+#include "agent/skills/kick_to_skill.h"
+#include "agent/strategy/role.h"
+#include "agent/world/world_model.h"
+#include "soccer/decision_trace.h"
+
+namespace scorpius::agent {
+
+// The method's parts that a team may switch off (TeamConfig; the baseline has all off).
+struct PlaySwitches {
+  bool strategy = true;  // fuzzy strategy and positioning; off: static home positions
+  bool passType = true;  // fuzzy pass type per receiver; off: always Normal
+  bool dribble = true;
+  bool marking = true;
+  bool say = true;
+};
+
+struct BrainParams {
+  double withBallDistance_m = 2.0;   // nearest and this close: play the ball (Fig. 10)
+  double beamTolerance_m = 0.2;      // beam again only when farther than this from the spot
+  double baselinePassError_m = 0.8;  // pass_type.fll "Medium": the Normal type's error
+  // A started kick keeps its order this long (or until done, or the ball moves off): the
+  // verdicts flip from cycle to cycle and a changing target would never be lined up.
+  int commitCycles = 150;
+  double commitBallShift_m = 0.5;
+};
+
+class PlayerBrain {
+ public:
+  PlayerBrain(const PlayAssets& assets, PlaySwitches switches, BrainParams params = {});
+
+  // One cycle: fills `a` (own-side frame) and `trace` (field frame, overwritten).
+  void decide(const WorldModel& wm, Action& a, DecisionTrace& trace);
+
+ private:
+  struct Situation {  // what phase 2 worked out before selecting (own-side frame)
+    bool nearest = false;
+    int ownership = -1;
+    Eigen::Vector2d controllable_m = Eigen::Vector2d::Zero();
+    double strategyValue = 1.0;
+    FieldRect area;
+    Eigen::Vector2d home_m = Eigen::Vector2d::Zero();
+    Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  };
+
+  [[nodiscard]] Situation assess(const WorldModel& wm, DecisionTrace& trace) const;
+  [[nodiscard]] Phase1Inputs phase1Inputs(const WorldModel& wm, const Situation& s) const;
+  void playField(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
+                 DecisionTrace& trace);
+  void playGoalie(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
+                  DecisionTrace& trace);
+  void kickWith(const WorldModel& wm, PlayAction action, const Phase1Result& r, Action& a,
+                DecisionTrace& trace);
+  void goTo(const WorldModel& wm, const Eigen::Vector2d& target, std::string_view skill, Action& a,
+            DecisionTrace& trace) const;
+
+  const PlayAssets& assets_;
+  PlaySwitches switches_;
+  BrainParams params_;
+  KickToSkill kick_{"KickTo"};
+  bool kicking_ = false;  // last cycle ran kick_ (so its state machine carries on)
+  // The kick being carried out: its action, order, ball position when chosen, cycles since.
+  PlayAction committed_ = PlayAction::Clear;
+  KickToOrder order_;
+  Eigen::Vector2d committedBall_m = Eigen::Vector2d::Zero();
+  int committedCycles_ = 0;
+  [[nodiscard]] bool carryingOn(const WorldModel& wm) const;
+};
+
+}  // namespace scorpius::agent

@@ -1,0 +1,89 @@
+#include "agent/team/team.h"
+
+#include <chrono>
+#include <utility>
+
+namespace scorpius::agent {
+
+Team::Team(TeamConfig config, PlayAssets assets)
+    : config_(std::move(config)), assets_(std::move(assets)) {}
+
+Result<std::unique_ptr<Team>> Team::create(
+    TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports) {
+  const std::string who = "team " + config.name;
+  if (ports.empty()) return Error{who + ": no ports to play over"};
+  if (ports.size() > 11) {
+    return Error{who + ": " + std::to_string(ports.size()) + " ports, at most 11 players"};
+  }
+  auto assets = loadPlayAssets(config.assetDir, config.formation);
+  if (!assets) return Error{who + ": " + assets.error().message};
+  std::unique_ptr<Team> team(new Team(std::move(config), std::move(assets.value())));
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    const int unum = static_cast<int>(i) + 1;
+    ConnectionConfig cc;
+    cc.teamName = team->config_.name;
+    cc.unum = unum;
+    Player p;
+    p.port = std::move(ports[i]);
+    p.conn = std::make_unique<AgentConnection>(*p.port, cc);
+    p.world = std::make_unique<WorldEstimator>(team->assets_.params, cc.teamName, unum);
+    p.brain = std::make_unique<PlayerBrain>(team->assets_, team->config_.switches);
+    if (Status s = p.conn->start(); !s)
+      return Error{who + " #" + std::to_string(unum) + ": " + s.error().message};
+    team->players_.push_back(std::move(p));
+  }
+  team->traces_.resize(team->players_.size());
+  return team;
+}
+
+Status Team::step() {
+  for (std::size_t i = 0; i < players_.size(); ++i) {
+    if (Status s = stepPlayer(i); !s) return s;
+  }
+  return Ok{};
+}
+
+// Answers every percept that arrived (one per server cycle), so each cycle gets its (syn).
+Status Team::stepPlayer(std::size_t i) {
+  Player& pl = players_[i];
+  const std::string who = "team " + config_.name + " #" + std::to_string(i + 1);
+  std::chrono::milliseconds wait = config_.pollTimeout;
+  for (;;) {
+    auto got = pl.conn->poll(wait);
+    wait = std::chrono::milliseconds(0);
+    if (!got) return Error{who + ": " + got.error().message};
+    if (!got.value()) return Ok{};
+    pl.world->update(got.value()->percept);
+    if (!got.value()->yourTurn) continue;
+    const Side side = pl.conn->id().side;
+    if (config_.hint != Side::Unknown && side != config_.hint) {
+      return Error{who + ": the server gave side " + std::string(sideName(side)) + ", expected " +
+                   std::string(sideName(config_.hint))};
+    }
+    Action a;
+    pl.brain->decide(pl.world->model(), a, traces_[i]);
+    if (a.panTilt_rad) pl.world->notePanTilt(a.panTilt_rad->x(), a.panTilt_rad->y());
+    if (Status s = pl.conn->send(a); !s) return Error{who + ": " + s.error().message};
+    ++decisions_;
+  }
+}
+
+Side Team::side() const {
+  for (const auto& p : players_) {
+    if (p.conn->ready()) return p.conn->id().side;
+  }
+  return Side::Unknown;
+}
+
+bool Team::ready() const {
+  for (const auto& p : players_) {
+    if (!p.conn->ready()) return false;
+  }
+  return true;
+}
+
+const WorldModel& Team::worldOf(std::size_t i) const {
+  return players_.at(i).world->model();
+}
+
+}  // namespace scorpius::agent

@@ -1,0 +1,103 @@
+// Overlay benchmark: buildOverlays per frame with every layer for 22 players, and the whole
+// render pipeline (build + Renderer::renderInto at 1280x720) with and without overlays.
+// Usage: bench_overlays [--frames N] [--layers all|strategy,areas,...]. Ends with one line of JSON.
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "overlay_scene.h"
+#include "overlays/build_overlays.h"
+#include "render/renderer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace scorpius;
+
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+// Moves the ball a little each frame so no two frames are the same.
+Frame frameAt(const Frame& base, int i) {
+  Frame f = base;
+  f.ball.pos_m.x() += 0.01 * (i % 50);
+  f.game.time_s += 0.02 * i;
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 120;
+  std::string layers = "all";
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--frames") frames = std::max(10, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--layers") layers = argv[i + 1];
+  }
+  auto layerSet = overlays::parseLayers(layers);
+  if (!layerSet) {
+    std::fprintf(stderr, "bench_overlays: %s\n", layerSet.error().message.c_str());
+    return 2;
+  }
+  const Frame base = overlays::testing::overlayFrame();
+  const auto traces = overlays::testing::overlayTraces();
+  const overlays::Theme theme = overlays::defaultTheme();
+  overlays::OverlayOptions options;
+  options.actualBallPath = overlays::testing::overlayActualPath();
+  options.layers = *layerSet;
+
+  // 1. buildOverlays alone.
+  const int builds = frames * 50;
+  std::size_t commands = 0;
+  const auto b0 = Clock::now();
+  for (int i = 0; i < builds; ++i) {
+    commands += overlays::buildOverlays(frameAt(base, i), traces, {}, options, theme).size();
+  }
+  const double build_us = seconds(Clock::now() - b0) / builds * 1e6;
+  commands /= static_cast<std::size_t>(builds);
+
+  // 2. The pipeline with and without overlays, interleaved so load drift hits both alike.
+  render::RenderOptions ro;
+  ro.width = 1280;
+  ro.height = 720;
+  ro.camera = render::CameraKind::Broadcast;
+  ro.assetDir = SCORPIUS_ASSET_DIR;
+  auto renderer = render::Renderer::create(ro);
+  if (!renderer) {
+    std::fprintf(stderr, "bench_overlays: %s\n", renderer.error().message.c_str());
+    return 1;
+  }
+  render::Image image;
+  Clock::duration plain{}, withOverlays{};
+  for (int i = 0; i < frames; ++i) {
+    const Frame f = frameAt(base, i);
+    const auto t0 = Clock::now();
+    if (!(*renderer)->renderInto(f, render::DrawList{}, image)) return 1;
+    const auto t1 = Clock::now();
+    const render::DrawList list = overlays::buildOverlays(f, traces, {}, options, theme);
+    if (!(*renderer)->renderInto(f, list, image)) return 1;
+    const auto t2 = Clock::now();
+    plain += t1 - t0;
+    withOverlays += t2 - t1;
+  }
+  const double fpsPlain = frames / seconds(plain), fpsOverlays = frames / seconds(withOverlays);
+  const double ratio = fpsOverlays / fpsPlain;
+  double load = 0.0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = 0.0;
+    std::fclose(f);
+  }
+  std::printf("buildOverlays: %.1f us per frame, %zu commands (22 players, all layers)\n", build_us,
+              commands);
+  std::printf("pipeline 1280x720 broadcast: %.1f fps without overlays, %.1f fps with (%.0f %%)\n",
+              fpsPlain, fpsOverlays, 100.0 * ratio);
+  std::printf("load average (1 min) %.2f, %d frames\n", load, frames);
+  std::printf(
+      "{\"bench\":\"overlays\",\"build_us\":%.1f,\"commands\":%zu,\"fps_plain\":%.1f,"
+      "\"fps_overlays\":%.1f,\"ratio\":%.3f,\"target_ratio\":0.9,\"frames\":%d,\"load\":%.2f}\n",
+      build_us, commands, fpsPlain, fpsOverlays, ratio, frames, load);
+  return 0;
+}

@@ -1,0 +1,164 @@
+// `scorpius match`: the main job. An embedded match, both teams in-process, rendered to PNG
+// frames (every K cycles) with the sparkmonitor log and a result summary.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "monitor/commands.h"
+#include "monitor/embedded_match.h"
+#include "monitor/match_report.h"
+#include "monitor/progress_bar.h"
+#include "monitor/render_cli_options.h"
+#include "monitor/run_report.h"
+#include "monitor/sim_setup.h"
+#include "monitor/stop_signals.h"
+#include "render/png_writer.h"
+
+namespace scorpius::cli {
+namespace {
+
+struct MatchArgs {
+  double seconds = 600.0;
+  std::uint64_t seed = 1;
+  std::string left = "scorpius";
+  std::string right = "baseline";
+  std::string profile;
+  std::string log;
+  std::string resultJson;
+  bool noRender = false;
+  RenderCliArgs render;
+};
+
+Result<agent::TeamConfig> teamFor(const std::string& kind, const std::string& assets) {
+  auto k = agent::parseTeamKind(kind);
+  if (!k) return k.error();
+  const std::string name = *k == agent::TeamKind::Scorpius ? "Scorpius" : "Baseline";
+  return *k == agent::TeamKind::Scorpius ? agent::scorpiusTeam(name, assets)
+                                         : agent::baselineTeam(name, assets);
+}
+
+Result<MatchConfig> matchConfig(const MatchArgs& args) {
+  MatchConfig c;
+  auto params = simParamsFor(args.profile);
+  if (!params) return params.error();
+  c.params = std::move(params).value();
+  c.seed = args.seed;
+  c.seconds = args.seconds;
+  const std::string assets = args.render.assetDir.empty() ? defaultAssetDir() : args.render.assetDir;
+  auto left = teamFor(args.left, assets);
+  if (!left) return Error{"--left: " + left.error().message};
+  auto right = teamFor(args.right, assets);
+  if (!right) return Error{"--right: " + right.error().message};
+  if (left->name == right->name) right->name += "2";  // the server needs two team names
+  c.left = std::move(left).value();
+  c.right = std::move(right).value();
+  c.logPath = args.log;
+  if (c.logPath.empty() && !args.render.out.empty()) {
+    c.logPath = (std::filesystem::path(args.render.out) / "sparkmonitor.log").string();
+  }
+  return c;
+}
+
+std::string scoreLine(const EmbeddedMatch& m) {
+  const auto& ref = m.state().referee;
+  return "t=" + std::to_string(static_cast<int>(m.gameTime_s())) + " s  " +
+         std::to_string(ref.scoreLeft) + ":" + std::to_string(ref.scoreRight);
+}
+
+Status playWithoutRendering(EmbeddedMatch& match, StopSignals& signals, ProgressBar& bar,
+                            double seconds) {
+  while (!match.finished() && !signals.requested()) {
+    if (Status s = match.step(); !s) return s;
+    bar.update(match.gameTime_s(), seconds, scoreLine(match));
+  }
+  return Ok{};
+}
+
+int finishMatch(EmbeddedMatch& match, const MatchArgs& args) {
+  if (Status s = match.closeLog(); !s) {
+    std::cerr << "scorpius match: " << s.error().message << "\n";
+    return 1;
+  }
+  printMatchSummary(match, args.seed, std::cout);
+  if (!args.resultJson.empty()) {
+    const std::string json = matchResultJson(match, args.seed);
+    const std::vector<std::uint8_t> bytes(json.begin(), json.end());
+    if (Status s = render::writeFileAtomically(args.resultJson, bytes); !s) {
+      std::cerr << "scorpius match: " << s.error().message << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int runMatch(const MatchArgs& args) {
+  if (!args.noRender && args.render.out.empty()) {
+    std::cerr << "scorpius match: --out DIR is required unless --no-render is given\n";
+    return 2;
+  }
+  Result<RenderRunOptions> options = RenderRunOptions{};
+  if (!args.noRender) options = toRunOptions(args.render);
+  if (!options) {
+    std::cerr << "scorpius match: " << options.error().message << "\n";
+    return 2;
+  }
+  auto config = matchConfig(args);
+  if (!config) {
+    std::cerr << "scorpius match: " << config.error().message << "\n";
+    return 2;
+  }
+  if (!args.render.out.empty()) std::filesystem::create_directories(args.render.out);
+  auto match = EmbeddedMatch::create(*config);
+  if (!match) {
+    std::cerr << "scorpius match: " << match.error().message << "\n";
+    return 1;
+  }
+  StopSignals signals;
+  ProgressBar bar(std::cerr, stderrIsTerminal());
+  if (args.noRender) {
+    if (Status s = playWithoutRendering(**match, signals, bar, args.seconds); !s) {
+      bar.finish();
+      std::cerr << "scorpius match: " << s.error().message << "\n";
+      return 1;
+    }
+    bar.finish();
+    return finishMatch(**match, args);
+  }
+  EmbeddedMatchSource source(**match);
+  options->stopAtGameOver = true;
+  auto stop = [&] {
+    bar.update((*match)->gameTime_s(), args.seconds, scoreLine(**match));
+    return signals.requested();
+  };
+  const auto run = renderStream(source, *options, stop, std::cerr);
+  bar.finish();
+  const int code = reportRun("match", run, args.render.out, std::cout, std::cerr);
+  const int done = finishMatch(**match, args);
+  return code != 0 ? code : done;
+}
+
+}  // namespace
+
+void addMatchCommand(CLI::App& app, ExitCode& exit) {
+  auto args = std::make_shared<MatchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "match", "Play an embedded match (both teams in-process) and render it to PNG frames");
+  cmd->add_option("--seconds", args->seconds, "Game seconds to play (600 = two halves)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of every random draw")->capture_default_str();
+  cmd->add_option("--left", args->left, "Left team: scorpius | baseline")->capture_default_str();
+  cmd->add_option("--right", args->right, "Right team: scorpius | baseline")
+      ->capture_default_str();
+  cmd->add_option("--profile", args->profile, "Server profile JSON (default: embedded)");
+  cmd->add_option("--log", args->log, "sparkmonitor.log to write (default: OUT/sparkmonitor.log)");
+  cmd->add_option("--result-json", args->resultJson, "Write the result summary as JSON here");
+  cmd->add_flag("--no-render", args->noRender, "Play without rendering frames");
+  args->render.every = 10;  // 0.2 s of game time per frame, the log recorder's step
+  addRenderOptions(*cmd, args->render, false);
+  cmd->callback([args, &exit] { exit.value = runMatch(*args); });
+}
+
+}  // namespace scorpius::cli

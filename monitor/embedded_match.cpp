@@ -1,0 +1,90 @@
+#include "monitor/embedded_match.h"
+
+#include "sim/monitor_view.h"
+
+namespace scorpius::cli {
+namespace {
+
+std::vector<std::unique_ptr<protocol::AgentPort>> connectPlayers(sim::MatchServer& server) {
+  std::vector<std::unique_ptr<protocol::AgentPort>> ports;
+  for (int i = 0; i < 11; ++i) ports.push_back(server.connectInProcess());
+  return ports;
+}
+
+}  // namespace
+
+EmbeddedMatch::EmbeddedMatch(const MatchConfig& config)
+    : config_(config),
+      server_(std::make_unique<sim::MatchServer>(config.params, config.seed)) {}
+
+Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& config) {
+  if (config.seconds <= 0.0) return Error{"--seconds must be positive"};
+  std::unique_ptr<EmbeddedMatch> m(new EmbeddedMatch(config));
+  agent::TeamConfig left = config.left;
+  agent::TeamConfig right = config.right;
+  left.hint = Side::Left;  // the first team to init gets the left side, as on the real server
+  right.hint = Side::Right;
+  auto l = agent::Team::create(left, connectPlayers(*m->server_));
+  if (!l) return Error{"left team: " + l.error().message};
+  m->left_ = std::move(l).value();
+  auto r = agent::Team::create(right, connectPlayers(*m->server_));
+  if (!r) return Error{"right team: " + r.error().message};
+  m->right_ = std::move(r).value();
+  m->stats_.team(Side::Left).name = left.name;
+  m->stats_.team(Side::Right).name = right.name;
+  if (!config.logPath.empty()) {
+    auto log = sim::MatchLog::create(config.logPath);
+    if (!log) return log.error();
+    m->log_.emplace(std::move(log).value());
+  }
+  return m;
+}
+
+double EmbeddedMatch::gameTime_s() const { return sim::gameTime_s(params(), state()); }
+
+bool EmbeddedMatch::finished() const {
+  return state().referee.playMode == PlayMode::GameOver || gameTime_s() >= config_.seconds;
+}
+
+Status EmbeddedMatch::step() {
+  if (Status s = left_->step(); !s) return s;
+  if (Status s = right_->step(); !s) return s;
+  const sim::StepEvents events = server_->runCycle();
+  stats_.record(state(), events, left_->traces(), right_->traces());
+  if (log_) return log_->record(params(), state());
+  return Ok{};
+}
+
+Status EmbeddedMatch::closeLog() {
+  if (!log_) return Ok{};
+  Status s = log_->close();
+  log_.reset();
+  return s;
+}
+
+std::span<const DecisionTrace> EmbeddedMatch::traces(Side side) const {
+  return team(side).traces();
+}
+
+const agent::Team& EmbeddedMatch::team(Side side) const {
+  return side == Side::Right ? *right_ : *left_;
+}
+
+std::string_view EmbeddedMatch::monitorPayload() {
+  return encoder_.encode(sim::monitorSceneOf(params(), state()));
+}
+
+SourceItem EmbeddedMatchSource::next() {
+  if (started_) {
+    if (match_.finished()) return {SourceItem::Kind::End, {}, {}, false};
+    if (Status s = match_.step(); !s) return {SourceItem::Kind::End, {}, s.error().message, false};
+  }
+  started_ = true;
+  return {SourceItem::Kind::Payload, match_.monitorPayload(), {}, false};
+}
+
+std::string EmbeddedMatchSource::where() const {
+  return "embedded match cycle " + std::to_string(match_.state().cycle);
+}
+
+}  // namespace scorpius::cli
