@@ -20,6 +20,7 @@ add_library(monitor STATIC
   embedded_match.cpp
   progress_bar.cpp
   cmd_match.cpp
+  overlay_setup.cpp
   roboviz_receiver.cpp
   trace_receiver.cpp)
 target_include_directories(monitor PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include "monitor/commands.h"
 #include "monitor/embedded_match.h"
 #include "monitor/match_report.h"
+#include "monitor/overlay_setup.h"
 #include "monitor/progress_bar.h"
 #include "monitor/render_cli_options.h"
 #include "monitor/run_report.h"
@@ -29,6 +30,7 @@ struct MatchArgs {
   std::string resultJson;
   bool noRender = false;
   RenderCliArgs render;
+  OverlayCliArgs overlays;
 };
 
 Result<agent::TeamConfig> teamFor(const std::string& kind, const std::string& assets) {
@@ -126,13 +128,24 @@ int runMatch(const MatchArgs& args) {
     bar.finish();
     return finishMatch(**match, args);
   }
-  EmbeddedMatchSource source(**match);
+  auto overlaySetup = toOverlaySetup(args.overlays, options->render.width, options->render.height);
+  if (!overlaySetup) {
+    std::cerr << "scorpius match: " << overlaySetup.error().message << "\n";
+    return 2;
+  }
+  EmbeddedMatch& m = **match;
+  const OverlayBuilder overlays = traceOverlays(std::move(overlaySetup).value(), [&m](const Frame&) {
+    std::vector<DecisionTrace> all(m.traces(Side::Left).begin(), m.traces(Side::Left).end());
+    all.insert(all.end(), m.traces(Side::Right).begin(), m.traces(Side::Right).end());
+    return all;
+  });
+  EmbeddedMatchSource source(m);
   options->stopAtGameOver = true;
   auto stop = [&] {
     bar.update((*match)->gameTime_s(), args.seconds, scoreLine(**match));
     return signals.requested();
   };
-  const auto run = renderStream(source, *options, stop, std::cerr);
+  const auto run = renderStream(source, *options, stop, std::cerr, overlays);
   bar.finish();
   const int code = reportRun("match", run, args.render.out, std::cout, std::cerr);
   const int done = finishMatch(**match, args);
@@ -158,6 +171,7 @@ void addMatchCommand(CLI::App& app, ExitCode& exit) {
   cmd->add_flag("--no-render", args->noRender, "Play without rendering frames");
   args->render.every = 10;  // 0.2 s of game time per frame, the log recorder's step
   addRenderOptions(*cmd, args->render, false);
+  addOverlayOptions(*cmd, args->overlays);
   cmd->callback([args, &exit] { exit.value = runMatch(*args); });
 }
 

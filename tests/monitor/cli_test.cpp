@@ -98,6 +98,23 @@ TEST(Cli, BadInputGetsOneLineAndANonZeroExit) {
   EXPECT_TRUE(scorpius::test::pngFiles(out).empty());
 }
 
+TEST(Cli, MatchRendersLogsAndSummarises) {
+  const auto out = scorpius::test::scratchDir("cli-match");
+  const CliRun r = runScorpius("match --seconds 2 --seed 4 --every 50 --size 320x180 --out " +
+                               out.string() + " --result-json " + (out / "result.json").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("Scorpius"), std::string::npos);
+  EXPECT_GE(scorpius::test::pngFiles(out).size(), 2U);
+  EXPECT_TRUE(std::filesystem::exists(out / "sparkmonitor.log"));
+  EXPECT_TRUE(std::filesystem::exists(out / "result.json"));
+  const CliRun dump = runScorpius("dump " + (out / "sparkmonitor.log").string());
+  EXPECT_EQ(dump.exitCode, 0) << dump.output;
+  const CliRun bad = runScorpius("match --left nobody --no-render");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.output.find("nobody"), std::string::npos) << bad.output;
+  EXPECT_EQ(lineCount(bad.output), 1) << bad.output;
+}
+
 TEST(Cli, DumpWritesOneJsonLinePerFrame) {
   const CliRun r = runScorpius("dump " + log() + " --every 10");
   ASSERT_EQ(r.exitCode, 0) << r.output;

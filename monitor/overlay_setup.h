@@ -1,0 +1,37 @@
+#pragma once
+// The --overlays / --focus options and the OverlayBuilder that draws decision traces onto each
+// rendered frame (layers as in DESIGN.md section 4).
+
+#include <functional>
+#include <span>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "monitor/render_loop.h"
+#include "overlays/build_overlays.h"
+#include "overlays/theme.h"
+#include "soccer/result.h"
+
+namespace scorpius::cli {
+
+struct OverlayCliArgs {
+  std::string layers = "all";
+  std::string focus;
+  std::string theme;  // JSON theme file; empty: the built-in default (= assets/themes/default.json)
+};
+
+void addOverlayOptions(CLI::App& cmd, OverlayCliArgs& args);
+
+struct OverlaySetup {
+  overlays::OverlayOptions options;
+  overlays::Theme theme;
+};
+
+Result<OverlaySetup> toOverlaySetup(const OverlayCliArgs& args, int width, int height);
+
+// Draws whatever traces `current()` returns for the frame being rendered.
+OverlayBuilder traceOverlays(OverlaySetup setup,
+                             std::function<std::vector<DecisionTrace>(const Frame&)> current);
+
+}  // namespace scorpius::cli
