@@ -86,8 +86,7 @@ int runDump(const DumpArgs& args) {
   std::string fatal;
   const DumpCounts counts = dumpStream(*source, args, stop, std::cout, fatal);
   std::cout.flush();
-  std::cerr << "scorpius dump: " << counts.lines << " frames, " << counts.bad
-            << " bad messages\n";
+  std::cerr << "scorpius dump: " << counts.lines << " frames, " << counts.bad << " bad messages\n";
   if (!fatal.empty()) {
     std::cerr << "scorpius dump: " << fatal << "\n";
     return 1;

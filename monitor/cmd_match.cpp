@@ -28,6 +28,7 @@ struct MatchArgs {
   std::string profile;
   std::string log;
   std::string resultJson;
+  std::string traces;
   bool noRender = false;
   RenderCliArgs render;
   OverlayCliArgs overlays;
@@ -48,7 +49,8 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   c.params = std::move(params).value();
   c.seed = args.seed;
   c.seconds = args.seconds;
-  const std::string assets = args.render.assetDir.empty() ? defaultAssetDir() : args.render.assetDir;
+  const std::string assets =
+      args.render.assetDir.empty() ? defaultAssetDir() : args.render.assetDir;
   auto left = teamFor(args.left, assets);
   if (!left) return Error{"--left: " + left.error().message};
   auto right = teamFor(args.right, assets);
@@ -57,6 +59,7 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   c.left = std::move(left).value();
   c.right = std::move(right).value();
   c.logPath = args.log;
+  c.tracePath = args.traces;
   if (c.logPath.empty() && !args.render.out.empty()) {
     c.logPath = (std::filesystem::path(args.render.out) / "sparkmonitor.log").string();
   }
@@ -134,11 +137,13 @@ int runMatch(const MatchArgs& args) {
     return 2;
   }
   EmbeddedMatch& m = **match;
-  const OverlayBuilder overlays = traceOverlays(std::move(overlaySetup).value(), [&m](const Frame&) {
+  OverlayInputs inputs;
+  inputs.traces = [&m](const Frame&) {
     std::vector<DecisionTrace> all(m.traces(Side::Left).begin(), m.traces(Side::Left).end());
     all.insert(all.end(), m.traces(Side::Right).begin(), m.traces(Side::Right).end());
     return all;
-  });
+  };
+  const OverlayBuilder overlays = makeOverlayBuilder(std::move(overlaySetup).value(), inputs);
   EmbeddedMatchSource source(m);
   options->stopAtGameOver = true;
   auto stop = [&] {
@@ -163,10 +168,11 @@ void addMatchCommand(CLI::App& app, ExitCode& exit) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random draw")->capture_default_str();
   cmd->add_option("--left", args->left, "Left team: scorpius | baseline")->capture_default_str();
-  cmd->add_option("--right", args->right, "Right team: scorpius | baseline")
-      ->capture_default_str();
+  cmd->add_option("--right", args->right, "Right team: scorpius | baseline")->capture_default_str();
   cmd->add_option("--profile", args->profile, "Server profile JSON (default: embedded)");
   cmd->add_option("--log", args->log, "sparkmonitor.log to write (default: OUT/sparkmonitor.log)");
+  cmd->add_option("--traces", args->traces,
+                  "Write the decision traces here (every 10 cycles), for replay --traces");
   cmd->add_option("--result-json", args->resultJson, "Write the result summary as JSON here");
   cmd->add_flag("--no-render", args->noRender, "Play without rendering frames");
   args->render.every = 10;  // 0.2 s of game time per frame, the log recorder's step

@@ -6,17 +6,37 @@
 
 #include "monitor/commands.h"
 #include "monitor/file_source.h"
+#include "monitor/overlay_setup.h"
 #include "monitor/render_cli_options.h"
 #include "monitor/run_report.h"
 #include "monitor/stop_signals.h"
+#include "monitor/trace_receiver.h"
+#include "protocol/trace_codec.h"
 
 namespace scorpius::cli {
 namespace {
 
 struct ReplayArgs {
   std::string file;
+  std::string traces;
   RenderCliArgs render;
+  OverlayCliArgs overlays;
 };
+
+// Overlays from a trace file written beside the log (`scorpius match --traces`), aligned to
+// each frame by game time; none without a trace file.
+Result<OverlayBuilder> replayOverlays(const ReplayArgs& args, const RenderRunOptions& options) {
+  if (args.traces.empty()) return OverlayBuilder{};
+  auto traces = protocol::readTraceFile(args.traces);
+  if (!traces) return traces.error();
+  auto setup = toOverlaySetup(args.overlays, options.render.width, options.render.height);
+  if (!setup) return setup.error();
+  auto timeline = std::make_shared<TraceTimeline>();
+  for (DecisionTrace& t : *traces) timeline->add(std::move(t));
+  OverlayInputs inputs;
+  inputs.traces = [timeline](const Frame& f) { return timeline->at(f.game.time_s); };
+  return makeOverlayBuilder(std::move(setup).value(), inputs);
+}
 
 int runReplay(const ReplayArgs& args) {
   auto options = toRunOptions(args.render);
@@ -29,9 +49,14 @@ int runReplay(const ReplayArgs& args) {
     std::cerr << "scorpius replay: " << source.error().message << "\n";
     return 1;
   }
+  auto overlays = replayOverlays(args, *options);
+  if (!overlays) {
+    std::cerr << "scorpius replay: " << overlays.error().message << "\n";
+    return 1;
+  }
   StopSignals signals;
-  const auto run = renderStream(**source, *options, [&] { return signals.requested(); },
-                                std::cerr);
+  const auto run = renderStream(
+      **source, *options, [&] { return signals.requested(); }, std::cerr, *overlays);
   return reportRun("replay", run, args.render.out, std::cout, std::cerr);
 }
 
@@ -41,9 +66,11 @@ void addReplayCommand(CLI::App& app, ExitCode& exit) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Render a recorded sparkmonitor.log (plain or .gz) or a capture into PNG frames");
-  cmd->add_option("file", args->file, "sparkmonitor.log, .log.gz or a fixture capture")
-      ->required();
+  cmd->add_option("file", args->file, "sparkmonitor.log, .log.gz or a fixture capture")->required();
+  cmd->add_option("--traces", args->traces,
+                  "Decision-trace file of the same match (scorpius match --traces) to overlay");
   addRenderOptions(*cmd, args->render, true);
+  addOverlayOptions(*cmd, args->overlays);
   cmd->callback([args, &exit] { exit.value = runReplay(*args); });
 }
 

@@ -82,8 +82,8 @@ int runServe(const ServeArgs& args) {
     }
   }
   const auto& ref = server.state().referee;
-  std::cout << "scorpius serve: stopped after " << cycles << " cycles; score "
-            << ref.scoreLeft << ":" << ref.scoreRight << "\n";
+  std::cout << "scorpius serve: stopped after " << cycles << " cycles; score " << ref.scoreLeft
+            << ":" << ref.scoreRight << "\n";
   return 0;
 }
 
@@ -92,7 +92,8 @@ int runServe(const ServeArgs& args) {
 void addServeCommand(CLI::App& app, ExitCode& exit) {
   auto args = std::make_shared<ServeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "serve", "Run the embedded sphere-agent server for outside agents (3100) and monitors (3200)");
+      "serve",
+      "Run the embedded sphere-agent server for outside agents (3100) and monitors (3200)");
   cmd->add_option("--host", args->host, "Address to bind (loopback unless told otherwise)")
       ->capture_default_str();
   cmd->add_option("--agent-port", args->agentPort, "Agent port")

@@ -14,8 +14,7 @@ std::vector<std::unique_ptr<protocol::AgentPort>> connectPlayers(sim::MatchServe
 }  // namespace
 
 EmbeddedMatch::EmbeddedMatch(const MatchConfig& config)
-    : config_(config),
-      server_(std::make_unique<sim::MatchServer>(config.params, config.seed)) {}
+    : config_(config), server_(std::make_unique<sim::MatchServer>(config.params, config.seed)) {}
 
 Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& config) {
   if (config.seconds <= 0.0) return Error{"--seconds must be positive"};
@@ -37,10 +36,27 @@ Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& 
     if (!log) return log.error();
     m->log_.emplace(std::move(log).value());
   }
+  if (!config.tracePath.empty()) {
+    auto traces = protocol::TraceFileWriter::open(config.tracePath);
+    if (!traces) return traces.error();
+    m->traceFile_.emplace(std::move(traces).value());
+  }
   return m;
 }
 
-double EmbeddedMatch::gameTime_s() const { return sim::gameTime_s(params(), state()); }
+Status EmbeddedMatch::recordTraces() {
+  if (!traceFile_ || state().cycle % config_.traceEveryCycles != 0) return Ok{};
+  for (Side side : {Side::Left, Side::Right}) {
+    for (const DecisionTrace& t : traces(side)) {
+      if (Status s = traceFile_->write(t); !s) return s;
+    }
+  }
+  return Ok{};
+}
+
+double EmbeddedMatch::gameTime_s() const {
+  return sim::gameTime_s(params(), state());
+}
 
 bool EmbeddedMatch::finished() const {
   return state().referee.playMode == PlayMode::GameOver || gameTime_s() >= config_.seconds;
@@ -51,11 +67,17 @@ Status EmbeddedMatch::step() {
   if (Status s = right_->step(); !s) return s;
   const sim::StepEvents events = server_->runCycle();
   stats_.record(state(), events, left_->traces(), right_->traces());
+  if (Status s = recordTraces(); !s) return s;
   if (log_) return log_->record(params(), state());
   return Ok{};
 }
 
 Status EmbeddedMatch::closeLog() {
+  if (traceFile_) {
+    Status s = traceFile_->flush();
+    traceFile_.reset();
+    if (!s) return s;
+  }
   if (!log_) return Ok{};
   Status s = log_->close();
   log_.reset();

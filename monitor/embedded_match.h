@@ -13,6 +13,7 @@
 #include "monitor/match_stats.h"
 #include "monitor/payload_source.h"
 #include "protocol/monitor_encoder.h"
+#include "protocol/trace_codec.h"
 #include "sim/match_log.h"
 #include "sim/match_server.h"
 
@@ -23,8 +24,10 @@ struct MatchConfig {
   std::uint64_t seed = 1;
   agent::TeamConfig left;
   agent::TeamConfig right;
-  double seconds = 600.0;  // game time to play; 600 = two halves, the match ends at GameOver
-  std::string logPath;     // sparkmonitor.log to write; empty: none
+  double seconds = 600.0;     // game time to play; 600 = two halves, the match ends at GameOver
+  std::string logPath;        // sparkmonitor.log to write; empty: none
+  std::string tracePath;      // decision traces to write (replay --traces); empty: none
+  int traceEveryCycles = 10;  // the log recorder's step, so traces line up with log records
 };
 
 class EmbeddedMatch {
@@ -33,6 +36,7 @@ class EmbeddedMatch {
   // One cycle: both teams decide, the server steps, stats and log record it.
   Status step();
   [[nodiscard]] bool finished() const;
+  // Flushes and closes the log and the trace file.
   Status closeLog();
 
   [[nodiscard]] const sim::SimState& state() const { return server_->state(); }
@@ -51,7 +55,10 @@ class EmbeddedMatch {
   std::unique_ptr<sim::MatchServer> server_;
   std::unique_ptr<agent::Team> left_;
   std::unique_ptr<agent::Team> right_;
+  Status recordTraces();
+
   std::optional<sim::MatchLog> log_;
+  std::optional<protocol::TraceFileWriter> traceFile_;
   protocol::MonitorEncoder encoder_;
   MatchStats stats_;
 };

@@ -58,8 +58,8 @@ Result<bool> looksLikeLog(const std::filesystem::path& path) {
   char head[2] = {0, 0};
   in.read(head, 2);
   if (in.gcount() == 0) return Error{path.string() + ": file is empty"};
-  const bool gzip = static_cast<unsigned char>(head[0]) == 0x1f &&
-                    static_cast<unsigned char>(head[1]) == 0x8b;
+  const bool gzip =
+      static_cast<unsigned char>(head[0]) == 0x1f && static_cast<unsigned char>(head[1]) == 0x8b;
   return gzip || head[0] == '(';
 }
 

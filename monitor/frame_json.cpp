@@ -9,7 +9,9 @@ namespace scorpius::cli {
 namespace {
 
 // Millimetre precision keeps lines short and diffs readable; the wire carries ~6 digits.
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+double round3(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
 
 nlohmann::json vec3(const Eigen::Vector3d& v) {
   return nlohmann::json::array({round3(v.x()), round3(v.y()), round3(v.z())});

@@ -4,11 +4,16 @@ namespace scorpius::cli {
 
 std::string_view selectReasonName(SelectReason r) {
   switch (r) {
-    case SelectReason::Skipped: return "skipped";
-    case SelectReason::Regular: return "regular";
-    case SelectReason::Goal: return "goal";
-    case SelectReason::PlayModeChange: return "play_mode";
-    case SelectReason::First: return "first";
+    case SelectReason::Skipped:
+      return "skipped";
+    case SelectReason::Regular:
+      return "regular";
+    case SelectReason::Goal:
+      return "goal";
+    case SelectReason::PlayModeChange:
+      return "play_mode";
+    case SelectReason::First:
+      return "first";
   }
   return "unknown";
 }

@@ -11,10 +11,10 @@
 namespace scorpius::cli {
 
 struct FrameSelection {
-  std::uint64_t every = 1;          // keep every Nth candidate frame (1 = all)
-  std::optional<double> from_s;     // game time range, inclusive
+  std::uint64_t every = 1;       // keep every Nth candidate frame (1 = all)
+  std::optional<double> from_s;  // game time range, inclusive
   std::optional<double> to_s;
-  bool eventsOnly = false;          // only frames where the score or the play mode changed
+  bool eventsOnly = false;                 // only frames where the score or the play mode changed
   std::optional<std::uint64_t> maxFrames;  // stop after this many rendered frames
 };
 

@@ -45,7 +45,8 @@ SourceItem LiveServerSource::connectWithBackoff() {
       if (!commandsSent_) {
         commandsSent_ = true;
         for (const std::string& c : options_.commands) {
-          if (Status s = sendCommand(c); !s) return {SourceItem::Kind::Warning, {}, s.error().message, true};
+          if (Status s = sendCommand(c); !s)
+            return {SourceItem::Kind::Warning, {}, s.error().message, true};
         }
       }
       return {SourceItem::Kind::Warning, {}, {}, false};  // connected; caller loops on
@@ -56,8 +57,11 @@ SourceItem LiveServerSource::connectWithBackoff() {
     backoff = std::min(backoff * 2, kMaxBackoff);
   }
   if (stopRequested_()) return {SourceItem::Kind::End, {}, {}, false};
-  return {SourceItem::Kind::End, {}, lastError + " (gave up reconnecting after " +
-          std::to_string(options_.reconnectFor.count() / 1000) + " s)", false};
+  return {SourceItem::Kind::End,
+          {},
+          lastError + " (gave up reconnecting after " +
+              std::to_string(options_.reconnectFor.count() / 1000) + " s)",
+          false};
 }
 
 SourceItem LiveServerSource::receiveMore() {
@@ -71,8 +75,11 @@ SourceItem LiveServerSource::receiveMore() {
   if (*got == 0) {
     if (Clock::now() - lastByte_ > options_.silenceTimeout) {
       connection_ = TcpConnection();
-      return {SourceItem::Kind::Warning, {}, options_.endpoint.str() + ": no data for " +
-              std::to_string(options_.silenceTimeout.count()) + " ms; reconnecting", true};
+      return {SourceItem::Kind::Warning,
+              {},
+              options_.endpoint.str() + ": no data for " +
+                  std::to_string(options_.silenceTimeout.count()) + " ms; reconnecting",
+              true};
     }
     return {SourceItem::Kind::Warning, {}, {}, false};
   }

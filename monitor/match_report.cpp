@@ -26,17 +26,22 @@ nlohmann::json teamJson(const TeamStats& t, const std::string& kind, std::uint64
   for (std::size_t i = 0; i < 4; ++i) {
     strategy[kStrategyNames[i]] = share(t.strategyDecisions[i], decisions);
   }
-  return {{"name", t.name},   {"kind", kind},   {"goals", t.goals},
-          {"kicks", t.kicks}, {"shots", t.shots}, {"passes", passes},
-          {"possession", share(t.possessionCycles, cycles)}, {"strategy_share", strategy}};
+  return {{"name", t.name},
+          {"kind", kind},
+          {"goals", t.goals},
+          {"kicks", t.kicks},
+          {"shots", t.shots},
+          {"passes", passes},
+          {"possession", share(t.possessionCycles, cycles)},
+          {"strategy_share", strategy}};
 }
 
 void printTeamRow(const TeamStats& t, std::uint64_t cycles, std::ostream& out) {
   out << "  " << std::left << std::setw(12) << t.name << std::right << std::setw(6) << t.goals
       << std::setw(7) << t.kicks << std::setw(7) << t.shots;
   for (std::size_t i = 0; i < 3; ++i) {
-    out << std::setw(6) << t.passesCompleted[i] << "/" << std::left << std::setw(3)
-        << t.passes[i] << std::right;
+    out << std::setw(6) << t.passesCompleted[i] << "/" << std::left << std::setw(3) << t.passes[i]
+        << std::right;
   }
   out << std::setw(9) << std::fixed << std::setprecision(0)
       << 100.0 * share(t.possessionCycles, cycles) << "%\n";
@@ -49,8 +54,8 @@ void printMatchSummary(const EmbeddedMatch& match, std::uint64_t seed, std::ostr
   const TeamStats& l = match.stats().team(Side::Left);
   const TeamStats& r = match.stats().team(Side::Right);
   out << "scorpius match: " << match.team(Side::Left).config().name << " " << l.goals << ":"
-      << r.goals << " " << match.team(Side::Right).config().name << " after "
-      << match.gameTime_s() << " s of game time (seed " << seed << ")\n";
+      << r.goals << " " << match.team(Side::Right).config().name << " after " << match.gameTime_s()
+      << " s of game time (seed " << seed << ")\n";
   out << "  team         goals  kicks  shots  passes ok/kicked: secure normal risky  possession\n";
   printTeamRow(l, match.stats().cycles(), out);
   printTeamRow(r, match.stats().cycles(), out);

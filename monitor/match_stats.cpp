@@ -46,8 +46,7 @@ void MatchStats::onTouch(const sim::SimState& state, sim::AgentSlot toucher) {
 }
 
 void MatchStats::record(const sim::SimState& state, const sim::StepEvents& events,
-                        std::span<const DecisionTrace> left,
-                        std::span<const DecisionTrace> right) {
+                        std::span<const DecisionTrace> left, std::span<const DecisionTrace> right) {
   ++cycles_;
   for (const sim::SimEvent& e : events.events) {
     if (e.agent >= state.agents.size() &&

@@ -36,13 +36,14 @@ Result<OverlaySetup> toOverlaySetup(const OverlayCliArgs& args, int width, int h
   return s;
 }
 
-OverlayBuilder traceOverlays(OverlaySetup setup,
-                             std::function<std::vector<DecisionTrace>(const Frame&)> current) {
-  return [setup = std::move(setup), current = std::move(current)](const Frame& frame,
-                                                                  render::DrawList& out) {
-    const std::vector<DecisionTrace> traces = current(frame);
-    out = overlays::buildOverlays(frame, traces, overlays::RoboVizScene{}, setup.options,
-                                  setup.theme);
+OverlayBuilder makeOverlayBuilder(OverlaySetup setup, OverlayInputs inputs) {
+  return [setup = std::move(setup), inputs = std::move(inputs)](const Frame& frame,
+                                                                render::DrawList& out) {
+    const std::vector<DecisionTrace> traces =
+        inputs.traces ? inputs.traces(frame) : std::vector<DecisionTrace>{};
+    const overlays::RoboVizScene roboviz =
+        inputs.roboviz ? inputs.roboviz() : overlays::RoboVizScene{};
+    out = overlays::buildOverlays(frame, traces, roboviz, setup.options, setup.theme);
   };
 }
 

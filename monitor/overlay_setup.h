@@ -30,8 +30,12 @@ struct OverlaySetup {
 
 Result<OverlaySetup> toOverlaySetup(const OverlayCliArgs& args, int width, int height);
 
-// Draws whatever traces `current()` returns for the frame being rendered.
-OverlayBuilder traceOverlays(OverlaySetup setup,
-                             std::function<std::vector<DecisionTrace>(const Frame&)> current);
+// Where a frame's overlay inputs come from; either may be empty (nothing of that kind).
+struct OverlayInputs {
+  std::function<std::vector<DecisionTrace>(const Frame&)> traces;
+  std::function<overlays::RoboVizScene()> roboviz;
+};
+
+OverlayBuilder makeOverlayBuilder(OverlaySetup setup, OverlayInputs inputs);
 
 }  // namespace scorpius::cli

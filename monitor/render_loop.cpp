@@ -9,8 +9,8 @@ namespace {
 
 render::FrameInfo frameInfo(const Frame& frame) {
   const GameState& g = frame.game;
-  return {frame.index, g.time_s, g.half, std::string(playModeName(g.playMode)), g.scoreLeft,
-          g.scoreRight};
+  return {frame.index, g.time_s,    g.half, std::string(playModeName(g.playMode)),
+          g.scoreLeft, g.scoreRight};
 }
 
 // Decodes payloads and tells which ones leave a scene worth drawing.

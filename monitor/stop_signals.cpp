@@ -13,7 +13,9 @@ StopSignals::StopSignals() {
   pthread_sigmask(SIG_BLOCK, &set_, &previous_);
 }
 
-StopSignals::~StopSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+StopSignals::~StopSignals() {
+  pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+}
 
 bool StopSignals::requested() {
   if (signal_ != 0) return true;

@@ -26,8 +26,7 @@ class TcpConnection {
   TcpConnection& operator=(TcpConnection&& other) noexcept;
   ~TcpConnection();
 
-  static Result<TcpConnection> connect(const Endpoint& endpoint,
-                                       std::chrono::milliseconds timeout);
+  static Result<TcpConnection> connect(const Endpoint& endpoint, std::chrono::milliseconds timeout);
 
   // Reads what is available within `timeout`: the byte count, 0 on timeout, an error when the
   // peer closed the connection or the socket failed.

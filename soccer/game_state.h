@@ -13,7 +13,7 @@ struct GameState {
   int scoreLeft = 0;
   int scoreRight = 0;
   PlayMode playMode = PlayMode::BeforeKickOff;
-  std::string teamLeft;   // empty until the server reports it
+  std::string teamLeft;  // empty until the server reports it
   std::string teamRight;
 };
 

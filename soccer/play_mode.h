@@ -10,20 +10,53 @@
 namespace scorpius {
 
 enum class PlayMode : std::uint8_t {
-  BeforeKickOff, KickOffLeft, KickOffRight, PlayOn, KickInLeft, KickInRight,
-  CornerKickLeft, CornerKickRight, GoalKickLeft, GoalKickRight, OffsideLeft, OffsideRight,
-  GameOver, GoalLeft, GoalRight, FreeKickLeft, FreeKickRight, DirectFreeKickLeft,
-  DirectFreeKickRight, PassLeft, PassRight,
+  BeforeKickOff,
+  KickOffLeft,
+  KickOffRight,
+  PlayOn,
+  KickInLeft,
+  KickInRight,
+  CornerKickLeft,
+  CornerKickRight,
+  GoalKickLeft,
+  GoalKickRight,
+  OffsideLeft,
+  OffsideRight,
+  GameOver,
+  GoalLeft,
+  GoalRight,
+  FreeKickLeft,
+  FreeKickRight,
+  DirectFreeKickLeft,
+  DirectFreeKickRight,
+  PassLeft,
+  PassRight,
 };
 
 inline constexpr std::size_t kPlayModeCount = 21;
 
 // The one name table used by readers and writers; the order is the wire index.
 inline constexpr std::array<std::string_view, kPlayModeCount> kPlayModeNames = {
-    "BeforeKickOff", "KickOff_Left", "KickOff_Right", "PlayOn", "KickIn_Left", "KickIn_Right",
-    "corner_kick_left", "corner_kick_right", "goal_kick_left", "goal_kick_right",
-    "offside_left", "offside_right", "GameOver", "Goal_Left", "Goal_Right", "free_kick_left",
-    "free_kick_right", "direct_free_kick_left", "direct_free_kick_right", "pass_left",
+    "BeforeKickOff",
+    "KickOff_Left",
+    "KickOff_Right",
+    "PlayOn",
+    "KickIn_Left",
+    "KickIn_Right",
+    "corner_kick_left",
+    "corner_kick_right",
+    "goal_kick_left",
+    "goal_kick_right",
+    "offside_left",
+    "offside_right",
+    "GameOver",
+    "Goal_Left",
+    "Goal_Right",
+    "free_kick_left",
+    "free_kick_right",
+    "direct_free_kick_left",
+    "direct_free_kick_right",
+    "pass_left",
     "pass_right",
 };
 

@@ -10,9 +10,12 @@ enum class Side : std::uint8_t { Unknown, Left, Right };
 
 constexpr std::string_view sideName(Side s) {
   switch (s) {
-    case Side::Left: return "left";
-    case Side::Right: return "right";
-    case Side::Unknown: break;
+    case Side::Left:
+      return "left";
+    case Side::Right:
+      return "right";
+    case Side::Unknown:
+      break;
   }
   return "unknown";
 }

@@ -57,9 +57,8 @@ std::vector<std::string> violationsIn(const fs::path& root, const std::string& f
       const std::string target = m[1];
       if (target == folder || allowedEdges().count(target) == 0) continue;
       if (!edgeAllowed(allowed, target, m[2])) {
-        found.push_back(fs::relative(entry.path(), root).string() + ":" +
-                        std::to_string(lineNo) + ": " + folder + " may not include " + target +
-                        "/" + std::string(m[2]));
+        found.push_back(fs::relative(entry.path(), root).string() + ":" + std::to_string(lineNo) +
+                        ": " + folder + " may not include " + target + "/" + std::string(m[2]));
       }
     }
   }

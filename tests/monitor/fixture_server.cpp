@@ -82,7 +82,9 @@ void FixtureServer::join() {
   if (thread_.joinable()) thread_.join();
 }
 
-std::string FixtureServer::received() const { return received_; }
+std::string FixtureServer::received() const {
+  return received_;
+}
 
 void FixtureServer::runSession(const ServerSession& s) {
   pollfd p{listenFd_, POLLIN, 0};

@@ -37,7 +37,7 @@ TEST(LiveSource, SurvivesAServerThatDiesMidMessageAndReturns) {
   test::ServerSession first;
   first.payloads = capturedPayloads(0, 61);  // empty field, joins, beams: RSG at 0
   first.cutPayload = capturedPayloads(61, 62).front();
-  first.cutLastAfterBytes = 100;  // the server dies 100 bytes into message 61
+  first.cutLastAfterBytes = 100;   // the server dies 100 bytes into message 61
   first.gapBeforeReturn_ms = 300;  // and its port is closed for a while
   test::ServerSession second;
   second.payloads = capturedPayloads(275, 300);  // 275 is a full state (reqfullstate)
@@ -54,7 +54,8 @@ TEST(LiveSource, SurvivesAServerThatDiesMidMessageAndReturns) {
   o.sink.dir = out;
   o.sink.fsyncEachFile = false;
   std::ostringstream log;
-  const auto run = renderStream(source, o, [] { return false; }, log);
+  const auto run = renderStream(
+      source, o, [] { return false; }, log);
   server.join();
   ASSERT_TRUE(run) << run.error().message;
   EXPECT_EQ(run->payloads, 61U + 25U);

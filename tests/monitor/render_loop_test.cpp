@@ -22,8 +22,9 @@ RenderRunOptions smallRun(const std::filesystem::path& out) {
   return o;
 }
 
-Result<RunSummary> replay(const std::string& fixtureName, const RenderRunOptions& o,
-                          const std::function<bool()>& stop = [] { return false; }) {
+Result<RunSummary> replay(
+    const std::string& fixtureName, const RenderRunOptions& o,
+    const std::function<bool()>& stop = [] { return false; }) {
   auto source = openFileSource(test::fixture(fixtureName));
   if (!source) return source.error();
   std::ostringstream log;
