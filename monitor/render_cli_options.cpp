@@ -53,7 +53,9 @@ void addRenderOptions(CLI::App& cmd, RenderCliArgs& args, bool outRequired) {
   cmd.add_option("--to", args.to_s, "Last game time to render (s)");
   cmd.add_flag("--events", args.events, "Render only frames with a goal or play-mode change");
   cmd.add_option("--max-frames", args.maxFrames, "Stop after this many frames");
-  cmd.add_option("--assets", args.assetDir, "Asset folder (models, fonts live elsewhere)");
+  cmd.add_option("--assets", args.assetDir,
+                 "Asset folder: models, rule bases, formations, params (default: $SCORPIUS_ASSETS "
+                 "or the source tree's assets/)");
 }
 
 Result<RenderRunOptions> toRunOptions(const RenderCliArgs& args) {

@@ -11,23 +11,14 @@
 
 #include "agent/fuzzy/fuzzy_engine.h"
 #include "agent/fuzzy/lookup_surface.h"
+#include "soccer/decision_trace.h"
 #include "soccer/result.h"
 
 namespace scorpius::agent {
 
-enum class PassType : std::uint8_t { Secure, Normal, Risky };  // paper section II.B "Pass"
-
-constexpr std::string_view passTypeName(PassType t) {
-  switch (t) {
-    case PassType::Secure:
-      return "Secure";
-    case PassType::Normal:
-      return "Normal";
-    case PassType::Risky:
-      return "Risky";
-  }
-  return "Secure";
-}
+// The one pass-type vocabulary is soccer's (DecisionTrace carries it too).
+using scorpius::PassType;
+using scorpius::passTypeName;
 
 struct PassTypeInputs {
   double ballX_m = 0.0;                 // ball x in the team frame (attacking +x)

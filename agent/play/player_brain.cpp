@@ -28,18 +28,6 @@ namespace {
 constexpr double kMinPassLever_m = 0.5;  // receivers nearer than this: the error is an angle of
                                          // at most atan(err / 0.5)
 
-scorpius::PassType toTracePassType(agent::PassType t) {
-  switch (t) {
-    case agent::PassType::Secure:
-      return scorpius::PassType::Secure;
-    case agent::PassType::Normal:
-      return scorpius::PassType::Normal;
-    case agent::PassType::Risky:
-      return scorpius::PassType::Risky;
-  }
-  return scorpius::PassType::Secure;
-}
-
 double freeDistance(const WorldModel& wm, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& o : wm.opponents) best = std::min(best, (o.pos_m - p).norm());
@@ -123,7 +111,7 @@ Phase1Inputs PlayerBrain::phase1Inputs(const WorldModel& wm, const Situation& s)
       const double free = std::min(freeDistance(wm, r.pos_m), 6.0);
       const PassTypeDecision d = assets_.passType.lookup({ball.x(), free});
       const double lever = std::max((r.pos_m - ball).norm(), kMinPassLever_m);
-      return PassRequest{toTracePassType(d.type), std::atan2(d.maxAllowedPassError_m, lever)};
+      return PassRequest{d.type, std::atan2(d.maxAllowedPassError_m, lever)};
     };
   } else {
     const double err = params_.baselinePassError_m;
