@@ -21,6 +21,7 @@ add_library(monitor STATIC
   progress_bar.cpp
   cmd_match.cpp
   overlay_setup.cpp
+  team_spec.cpp
   roboviz_receiver.cpp
   trace_receiver.cpp)
 target_include_directories(monitor PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "monitor/run_report.h"
 #include "monitor/sim_setup.h"
 #include "monitor/stop_signals.h"
+#include "monitor/team_spec.h"
 #include "render/png_writer.h"
 
 namespace scorpius::cli {
@@ -34,14 +35,6 @@ struct MatchArgs {
   OverlayCliArgs overlays;
 };
 
-Result<agent::TeamConfig> teamFor(const std::string& kind, const std::string& assets) {
-  auto k = agent::parseTeamKind(kind);
-  if (!k) return k.error();
-  const std::string name = *k == agent::TeamKind::Scorpius ? "Scorpius" : "Baseline";
-  return *k == agent::TeamKind::Scorpius ? agent::scorpiusTeam(name, assets)
-                                         : agent::baselineTeam(name, assets);
-}
-
 Result<MatchConfig> matchConfig(const MatchArgs& args) {
   MatchConfig c;
   auto params = simParamsFor(args.profile);
@@ -51,9 +44,9 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   c.seconds = args.seconds;
   const std::string assets =
       args.render.assetDir.empty() ? defaultAssetDir() : args.render.assetDir;
-  auto left = teamFor(args.left, assets);
+  auto left = parseTeamSpec(args.left, assets);
   if (!left) return Error{"--left: " + left.error().message};
-  auto right = teamFor(args.right, assets);
+  auto right = parseTeamSpec(args.right, assets);
   if (!right) return Error{"--right: " + right.error().message};
   if (left->name == right->name) right->name += "2";  // the server needs two team names
   c.left = std::move(left).value();
@@ -167,7 +160,10 @@ void addMatchCommand(CLI::App& app, ExitCode& exit) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random draw")->capture_default_str();
-  cmd->add_option("--left", args->left, "Left team: scorpius | baseline")->capture_default_str();
+  cmd->add_option("--left", args->left,
+                  "Left team: scorpius | baseline, with parts off: "
+                  "scorpius:-strategy,-passtype,-dribble,-marking,-say")
+      ->capture_default_str();
   cmd->add_option("--right", args->right, "Right team: scorpius | baseline")->capture_default_str();
   cmd->add_option("--profile", args->profile, "Server profile JSON (default: embedded)");
   cmd->add_option("--log", args->log, "sparkmonitor.log to write (default: OUT/sparkmonitor.log)");
