@@ -3,6 +3,7 @@
 // the project's own MonitorDecoder accepts, trainer commands).
 
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 #include "protocol/agent_perceptors.h"
@@ -72,8 +73,13 @@ TEST(Gateway, TcpAgentJoinsPlaysAndIsDroppedForJunk) {
     auto p = protocol::parsePercept(*msg);
     ASSERT_TRUE(p.ok()) << p.error().message;
     if (p->vision && p->vision->myPos_m) {
-      if (sees++ == 0) firstX = (*p->vision->myPos_m)[0];
-      lastX = (*p->vision->myPos_m)[0];
+      // Percepts already in flight when the beam was sent still show the init spot: the beam
+      // shows from the first See near x = -6 on (as on the real server, two messages later).
+      const double x = (*p->vision->myPos_m)[0];
+      if (sees > 0 || std::abs(x + 6) <= 0.3) {
+        if (sees++ == 0) firstX = x;
+        lastX = x;
+      }
     }
     ASSERT_TRUE(agent.sendFrame("(drive 100 0 0)(syn)"));
   }
