@@ -37,3 +37,10 @@ endif()
 if(SCORPIUS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets of the parsers (tests/fuzz/, docs/reliability.md): clang only, in a build
+# folder of their own; scripts/fuzz configures it and builds just soccer, protocol and fuzz_*.
+option(SCORPIUS_FUZZ "Build the libFuzzer targets fuzz_* (needs clang)" OFF)
+if(SCORPIUS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -21,7 +21,7 @@ target_sources(agent PRIVATE decide/time_models.cpp decide/can_shoot_to_position
 target_sources(agent PRIVATE decide/shoot_to_goal.cpp decide/can_pass.cpp decide/can_dribble.cpp)
 target_sources(agent PRIVATE decide/find_opponent_to_mark.cpp)
 target_sources(agent PRIVATE skills/action.cpp skills/basic_skills.cpp skills/go_to.cpp)
-target_sources(agent PRIVATE skills/kick_to_skill.cpp)
+target_sources(agent PRIVATE skills/kick_to_skill.cpp skills/intercept.cpp)
 target_sources(agent PRIVATE skills/ball_skills.cpp skills/mark_skill.cpp)
 target_sources(agent PRIVATE skills/find_ball_skill.cpp skills/say_skill.cpp)
 target_sources(agent PRIVATE decide/phase1.cpp)

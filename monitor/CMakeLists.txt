@@ -31,3 +31,14 @@ target_link_libraries(monitor PUBLIC soccer protocol render overlays sim agent C
 
 add_executable(scorpius main.cpp)
 target_link_libraries(scorpius PRIVATE monitor)
+# Reports: snapshot, contact sheet, video (docs/reports.md).
+target_sources(monitor PRIVATE report_source.cpp report_render.cpp event_finder.cpp
+  text_raster.cpp contact_sheet.cpp video_writer.cpp cmd_snapshot.cpp cmd_contact_sheet.cpp
+  cmd_video.cpp)
+target_link_libraries(monitor PRIVATE Freetype::Freetype)
+# Our team over the network: TCP agent ports, `scorpius team`, `match --connect`, RoboViz out.
+target_sources(monitor PRIVATE tcp_agent_port.cpp handshake_port.cpp trace_sender.cpp
+  roboviz_emitter.cpp team_outputs.cpp connected_match.cpp cmd_team.cpp)
+# Tournaments: seeded matches in parallel, statistics, merge and the results report.
+target_sources(monitor PRIVATE statistics.cpp tournament_record.cpp tournament_play.cpp
+  tournament_summary.cpp tournament_report.cpp tournament_processes.cpp cmd_tournament.cpp)

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "monitor/commands.h"
+#include "monitor/connected_match.h"
 #include "monitor/embedded_match.h"
 #include "monitor/match_report.h"
 #include "monitor/overlay_setup.h"
@@ -16,6 +17,7 @@
 #include "monitor/sim_setup.h"
 #include "monitor/stop_signals.h"
 #include "monitor/team_spec.h"
+#include "monitor/video_writer.h"
 #include "render/png_writer.h"
 
 namespace scorpius::cli {
@@ -30,9 +32,12 @@ struct MatchArgs {
   std::string log;
   std::string resultJson;
   std::string traces;
+  std::string connect;  // HOST:PORT of a running server; empty: the embedded match
+  std::string roboviz;  // HOST:PORT to send our agents' overlays to (RoboViz protocol)
   bool noRender = false;
   RenderCliArgs render;
   OverlayCliArgs overlays;
+  VideoCliArgs video;
 };
 
 Result<MatchConfig> matchConfig(const MatchArgs& args) {
@@ -53,6 +58,12 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   c.right = std::move(right).value();
   c.logPath = args.log;
   c.tracePath = args.traces;
+  if (!args.roboviz.empty()) {
+    auto to = parseEndpoint(args.roboviz, "--roboviz");
+    if (!to) return to.error();
+    c.roboviz = std::move(to).value();
+  }
+  if (!args.connect.empty()) return c;  // the server writes the log
   if (c.logPath.empty() && !args.render.out.empty()) {
     c.logPath = (std::filesystem::path(args.render.out) / "sparkmonitor.log").string();
   }
@@ -91,11 +102,61 @@ int finishMatch(EmbeddedMatch& match, const MatchArgs& args) {
   return 0;
 }
 
+// --connect: both teams over TCP to a running server; nothing is rendered here (the server's
+// monitor port shows the match to `scorpius monitor`).
+int runConnectedMatch(const MatchArgs& args) {
+  if (!args.render.out.empty()) {
+    std::cerr << "scorpius match: --out: with --connect, watch with scorpius monitor on the "
+                 "server's monitor port\n";
+    return 2;
+  }
+  auto server = parseEndpoint(args.connect, "--connect");
+  auto config = server ? matchConfig(args) : Result<MatchConfig>(server.error());
+  if (!config) {
+    std::cerr << "scorpius match: " << config.error().message << "\n";
+    return 2;
+  }
+  ConnectOptions options;
+  options.server = *server;
+  auto match = ConnectedMatch::create(*config, options);
+  if (!match) {
+    std::cerr << "scorpius match: " << match.error().message << "\n";
+    return 1;
+  }
+  StopSignals signals;
+  ProgressBar bar(std::cerr, stderrIsTerminal());
+  ConnectedMatch& m = **match;
+  while (!m.finished() && !signals.requested()) {
+    if (Status s = m.step(); !s) {
+      bar.finish();
+      std::cerr << "scorpius match: " << s.error().message << "\n";
+      return 1;
+    }
+    bar.update(m.gameTime_s(), args.seconds, "t=" + std::to_string(int(m.gameTime_s())) + " s");
+  }
+  bar.finish();
+  if (Status s = m.close(); !s) {
+    std::cerr << "scorpius match: " << s.error().message << "\n";
+    return 1;
+  }
+  printConnectedSummary(m, args.seed, std::cout);
+  if (args.resultJson.empty()) return 0;
+  const std::string json = connectedResultJson(m, args.seed);
+  const std::vector<std::uint8_t> bytes(json.begin(), json.end());
+  if (Status s = render::writeFileAtomically(args.resultJson, bytes); !s) {
+    std::cerr << "scorpius match: " << s.error().message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 int runMatch(const MatchArgs& args) {
+  if (!args.connect.empty()) return runConnectedMatch(args);
   if (!args.noRender && args.render.out.empty()) {
     std::cerr << "scorpius match: --out DIR is required unless --no-render is given\n";
     return 2;
   }
+  if (!args.noRender && !videoPossible(args.video, "match", std::cerr)) return 1;
   Result<RenderRunOptions> options = RenderRunOptions{};
   if (!args.noRender) options = toRunOptions(args.render);
   if (!options) {
@@ -147,6 +208,8 @@ int runMatch(const MatchArgs& args) {
   bar.finish();
   const int code = reportRun("match", run, args.render.out, std::cout, std::cerr);
   const int done = finishMatch(**match, args);
+  if (code == 0 && done == 0)
+    return writeRunVideo(args.video, args.render.out, "match", std::cout, std::cerr);
   return code != 0 ? code : done;
 }
 
@@ -171,9 +234,16 @@ void addMatchCommand(CLI::App& app, ExitCode& exit) {
                   "Write the decision traces here (every 10 cycles), for replay --traces");
   cmd->add_option("--result-json", args->resultJson, "Write the result summary as JSON here");
   cmd->add_flag("--no-render", args->noRender, "Play without rendering frames");
+  cmd->add_option("--connect", args->connect,
+                  "Play both teams over TCP against a running server (HOST:PORT, e.g. a "
+                  "`scorpius serve --seed N`, which then gives the embedded match of seed N)");
+  cmd->add_option("--roboviz", args->roboviz,
+                  "Send our agents' overlays in the RoboViz drawing protocol (HOST:PORT, "
+                  "RoboViz listens on 32769)");
   args->render.every = 10;  // 0.2 s of game time per frame, the log recorder's step
   addRenderOptions(*cmd, args->render, false);
   addOverlayOptions(*cmd, args->overlays);
+  addVideoOptions(*cmd, args->video);
   cmd->callback([args, &exit] { exit.value = runMatch(*args); });
 }
 

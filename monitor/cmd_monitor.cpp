@@ -26,6 +26,8 @@ struct MonitorArgs {
   std::vector<std::string> commands;
   int tracesPort = 0;   // 0: no trace receiver
   int robovizPort = 0;  // 0: no RoboViz receiver
+  double robovizRate = kDefaultMaxDatagramsPerSecond;
+  std::size_t maxMessageBytes = protocol::kDefaultMaxFrameBytes;
   RenderCliArgs render;
   OverlayCliArgs overlays;
 };
@@ -44,7 +46,9 @@ Status openFeeds(const MonitorArgs& args, LiveOverlayFeeds& feeds) {
     feeds.traces.emplace(std::move(r).value());
   }
   if (args.robovizPort > 0) {
-    auto r = RoboVizReceiver::open({"127.0.0.1", args.robovizPort});
+    UdpReceiverOptions options{"127.0.0.1", args.robovizPort};
+    options.maxDatagramsPerSecond = args.robovizRate;
+    auto r = RoboVizReceiver::open(options);
     if (!r) return Error{"--roboviz-port: " + r.error().message};
     feeds.roboviz.emplace(std::move(r).value());
   }
@@ -86,6 +90,7 @@ int runMonitor(const MonitorArgs& args) {
   live.reconnectFor = std::chrono::milliseconds(static_cast<long>(args.reconnect_s * 1000));
   live.silenceTimeout = std::chrono::milliseconds(static_cast<long>(args.silence_s * 1000));
   live.commands = args.commands;
+  live.maxMessageBytes = args.maxMessageBytes;
   auto setup = toOverlaySetup(args.overlays, options->render.width, options->render.height);
   if (!setup) {
     std::cerr << "scorpius monitor: " << setup.error().message << "\n";
@@ -131,6 +136,16 @@ void addMonitorCommand(CLI::App& app, ExitCode& exit) {
   cmd->add_option("--roboviz-port", args->robovizPort,
                   "Receive RoboViz drawings on this UDP port (RoboViz uses 32769)")
       ->check(CLI::Range(0, 65535));
+  cmd->add_option("--roboviz-rate", args->robovizRate,
+                  "RoboViz datagrams per second kept (burst: one second's worth); the rest are "
+                  "dropped, counted and logged; 0 = no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-message-bytes", args->maxMessageBytes,
+                  "Largest monitor message accepted; a longer length prefix drops the connection "
+                  "(the monitor reconnects)")
+      ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 31))
+      ->capture_default_str();
   addRenderOptions(*cmd, args->render, true);
   addOverlayOptions(*cmd, args->overlays);
   cmd->callback([args, &exit] { exit.value = runMonitor(*args); });

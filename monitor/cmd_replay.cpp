@@ -11,6 +11,7 @@
 #include "monitor/run_report.h"
 #include "monitor/stop_signals.h"
 #include "monitor/trace_receiver.h"
+#include "monitor/video_writer.h"
 #include "protocol/trace_codec.h"
 
 namespace scorpius::cli {
@@ -21,6 +22,7 @@ struct ReplayArgs {
   std::string traces;
   RenderCliArgs render;
   OverlayCliArgs overlays;
+  VideoCliArgs video;
 };
 
 // Overlays from a trace file written beside the log (`scorpius match --traces`), aligned to
@@ -54,10 +56,13 @@ int runReplay(const ReplayArgs& args) {
     std::cerr << "scorpius replay: " << overlays.error().message << "\n";
     return 1;
   }
+  if (!videoPossible(args.video, "replay", std::cerr)) return 1;
   StopSignals signals;
   const auto run = renderStream(
       **source, *options, [&] { return signals.requested(); }, std::cerr, *overlays);
-  return reportRun("replay", run, args.render.out, std::cout, std::cerr);
+  const int code = reportRun("replay", run, args.render.out, std::cout, std::cerr);
+  if (code != 0) return code;
+  return writeRunVideo(args.video, args.render.out, "replay", std::cout, std::cerr);
 }
 
 }  // namespace
@@ -71,6 +76,7 @@ void addReplayCommand(CLI::App& app, ExitCode& exit) {
                   "Decision-trace file of the same match (scorpius match --traces) to overlay");
   addRenderOptions(*cmd, args->render, true);
   addOverlayOptions(*cmd, args->overlays);
+  addVideoOptions(*cmd, args->video);
   cmd->callback([args, &exit] { exit.value = runReplay(*args); });
 }
 

@@ -26,6 +26,8 @@ struct ServeArgs {
   std::string log;
   double seconds = 0.0;  // server seconds; 0 = until GameOver
   bool fast = false;
+  int maxMessageBytes = sim::SimParams{}.maxMessageBytes;
+  std::size_t maxNestingDepth = sim::MatchServerConfig{}.maxNestingDepth;
 };
 
 int runServe(const ServeArgs& args) {
@@ -34,7 +36,10 @@ int runServe(const ServeArgs& args) {
     std::cerr << "scorpius serve: " << params.error().message << "\n";
     return 2;
   }
-  sim::MatchServer server(*params, args.seed);
+  params->maxMessageBytes = args.maxMessageBytes;
+  sim::MatchServerConfig config;
+  config.maxNestingDepth = args.maxNestingDepth;
+  sim::MatchServer server(*params, args.seed, config);
   if (Status s = server.listen(args.host, static_cast<std::uint16_t>(args.agentPort)); !s) {
     std::cerr << "scorpius serve: " << s.error().message << "\n";
     return 1;
@@ -57,12 +62,23 @@ int runServe(const ServeArgs& args) {
             << ", monitors on " << args.host << ":" << gateway.port() << ", seed " << args.seed
             << std::endl;
   StopSignals signals;
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   const auto cycle = std::chrono::duration<double>(params->world.cycle_s);
   std::uint64_t cycles = 0;
+  bool started = false;
   while (!signals.requested()) {
     sim::StepEvents events = server.runCycle();
     gateway.update(server.params(), server.mutableState(), events.events);
+    if (!started && server.connectedAgents() == 0) {
+      // The clock starts with the first agent: until then every idle cycle is undone, so a
+      // match against this server is the embedded match of the same seed, cycle for cycle
+      // (`match --connect`), and the kick-off wait counts from the agents' arrival.
+      server.mutableState() = sim::makeSimState(server.params(), args.seed);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      continue;
+    }
+    if (!started) start = std::chrono::steady_clock::now();
+    started = true;
     if (log) {
       if (Status s = log->record(server.params(), server.state()); !s) {
         std::cerr << "scorpius serve: " << s.error().message << "\n";
@@ -94,7 +110,16 @@ void addServeCommand(CLI::App& app, ExitCode& exit) {
   CLI::App* cmd = app.add_subcommand(
       "serve",
       "Run the embedded sphere-agent server for outside agents (3100) and monitors (3200)");
-  cmd->add_option("--host", args->host, "Address to bind (loopback unless told otherwise)")
+  cmd->add_option("--bind,--host", args->host,
+                  "IPv4 address to bind both ports to (loopback unless told otherwise)")
+      ->capture_default_str();
+  cmd->add_option("--max-message-bytes", args->maxMessageBytes,
+                  "Largest agent message; a longer one disconnects the agent")
+      ->check(CLI::Range(64, 1 << 20))
+      ->capture_default_str();
+  cmd->add_option("--max-depth", args->maxNestingDepth,
+                  "Deepest S-expression nesting in an agent message")
+      ->check(CLI::Range(2, 64))
       ->capture_default_str();
   cmd->add_option("--agent-port", args->agentPort, "Agent port")
       ->check(CLI::Range(0, 65535))

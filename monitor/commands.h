@@ -17,5 +17,12 @@ void addMonitorCommand(CLI::App& app, ExitCode& exit);
 void addDumpCommand(CLI::App& app, ExitCode& exit);
 void addServeCommand(CLI::App& app, ExitCode& exit);
 void addMatchCommand(CLI::App& app, ExitCode& exit);
+void addSnapshotCommand(CLI::App& app, ExitCode& exit);
+void addContactSheetCommand(CLI::App& app, ExitCode& exit);
+void addVideoCommand(CLI::App& app, ExitCode& exit);
+void addTeamCommand(CLI::App& app, ExitCode& exit);
+void addTournamentCommand(CLI::App& app, ExitCode& exit);
+void addTournamentMergeCommand(CLI::App& app, ExitCode& exit);
+void addTournamentReportCommand(CLI::App& app, ExitCode& exit);
 
 }  // namespace scorpius::cli

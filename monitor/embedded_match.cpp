@@ -41,6 +41,11 @@ Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& 
     if (!traces) return traces.error();
     m->traceFile_.emplace(std::move(traces).value());
   }
+  if (config.roboviz) {
+    auto emitter = RoboVizEmitter::open(*config.roboviz);
+    if (!emitter) return emitter.error();
+    m->roboviz_.emplace(std::move(emitter).value());
+  }
   return m;
 }
 
@@ -68,6 +73,10 @@ Status EmbeddedMatch::step() {
   const sim::StepEvents events = server_->runCycle();
   stats_.record(state(), events, left_->traces(), right_->traces());
   if (Status s = recordTraces(); !s) return s;
+  if (roboviz_) {
+    roboviz_->emit(left_->traces());
+    roboviz_->emit(right_->traces());
+  }
   if (log_) return log_->record(params(), state());
   return Ok{};
 }

@@ -12,6 +12,8 @@
 #include "agent/team/team.h"
 #include "monitor/match_stats.h"
 #include "monitor/payload_source.h"
+#include "monitor/roboviz_emitter.h"
+#include "monitor/tcp_connection.h"
 #include "protocol/monitor_encoder.h"
 #include "protocol/trace_codec.h"
 #include "sim/match_log.h"
@@ -28,6 +30,7 @@ struct MatchConfig {
   std::string logPath;        // sparkmonitor.log to write; empty: none
   std::string tracePath;      // decision traces to write (replay --traces); empty: none
   int traceEveryCycles = 10;  // the log recorder's step, so traces line up with log records
+  std::optional<Endpoint> roboviz;  // both teams' overlays in the RoboViz protocol, every cycle
 };
 
 class EmbeddedMatch {
@@ -45,6 +48,8 @@ class EmbeddedMatch {
   [[nodiscard]] const MatchStats& stats() const { return stats_; }
   [[nodiscard]] std::span<const DecisionTrace> traces(Side side) const;
   [[nodiscard]] const agent::Team& team(Side side) const;
+  // The RoboViz emitter when config.roboviz is set (its counters), else nullptr.
+  [[nodiscard]] const RoboVizEmitter* roboviz() const { return roboviz_ ? &*roboviz_ : nullptr; }
   // The monitor message of the current cycle, as the server's monitor port would send it.
   std::string_view monitorPayload();
 
@@ -59,6 +64,7 @@ class EmbeddedMatch {
 
   std::optional<sim::MatchLog> log_;
   std::optional<protocol::TraceFileWriter> traceFile_;
+  std::optional<RoboVizEmitter> roboviz_;
   protocol::MonitorEncoder encoder_;
   MatchStats stats_;
 };

@@ -15,6 +15,13 @@ int main(int argc, char** argv) {
   scorpius::cli::addDumpCommand(app, exit);
   scorpius::cli::addMatchCommand(app, exit);
   scorpius::cli::addServeCommand(app, exit);
+  scorpius::cli::addSnapshotCommand(app, exit);
+  scorpius::cli::addContactSheetCommand(app, exit);
+  scorpius::cli::addVideoCommand(app, exit);
+  scorpius::cli::addTeamCommand(app, exit);
+  scorpius::cli::addTournamentCommand(app, exit);
+  scorpius::cli::addTournamentMergeCommand(app, exit);
+  scorpius::cli::addTournamentReportCommand(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,6 @@
 #include "monitor/render_loop.h"
 
+#include <optional>
 #include <ostream>
 
 #include "protocol/monitor_decoder.h"
@@ -40,20 +41,12 @@ class SceneTracker {
 
 }  // namespace
 
-Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& options,
-                                const std::function<bool()>& stopRequested, std::ostream& log,
-                                const OverlayBuilder& overlays) {
-  auto renderer = render::Renderer::create(options.render);
-  if (!renderer) return renderer.error();
-  auto sink = render::FrameSink::create(options.sink);
-  if (!sink) return sink.error();
-
+RunSummary forEachFrame(PayloadSource& source, const std::function<bool(const Frame&)>& onFrame,
+                        const std::function<bool()>& stopRequested, std::ostream& log) {
   RunSummary summary;
   SceneTracker scene;
-  FrameSelector selector(options.selection);
   Frame frame;
-  render::DrawList drawList;
-  while (!stopRequested() && !selector.done()) {
+  while (!stopRequested()) {
     SourceItem item = source.next();
     if (item.kind == SourceItem::Kind::End) {
       summary.fatal = item.message;
@@ -77,16 +70,41 @@ Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& o
       continue;
     }
     scene.frameInto(frame);
-    if (selector.consider(frame) == SelectReason::Skipped) continue;
+    if (!onFrame(frame)) break;
+  }
+  summary.last = scene.game();
+  return summary;
+}
+
+Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& options,
+                                const std::function<bool()>& stopRequested, std::ostream& log,
+                                const OverlayBuilder& overlays) {
+  auto renderer = render::Renderer::create(options.render);
+  if (!renderer) return renderer.error();
+  auto sink = render::FrameSink::create(options.sink);
+  if (!sink) return sink.error();
+
+  FrameSelector selector(options.selection);
+  render::DrawList drawList;
+  std::optional<Error> failed;
+  std::uint64_t written = 0;
+  auto renderFrame = [&](const Frame& frame) {
+    if (selector.consider(frame) == SelectReason::Skipped) return !selector.done();
     drawList.clear();
     if (overlays) overlays(frame, drawList);
     render::Image image = (*sink)->takeSpareImage();  // reuse an encoded frame's storage
-    if (Status s = (*renderer)->renderInto(frame, drawList, image); !s) return s.error();
-    if (Status s = (*sink)->submit(std::move(image), frameInfo(frame)); !s) return s.error();
-    ++summary.framesWritten;
-    if (options.stopAtGameOver && frame.game.playMode == PlayMode::GameOver) break;
-  }
-  summary.last = scene.game();
+    if (Status s = (*renderer)->renderInto(frame, drawList, image); !s) failed = s.error();
+    if (!failed) {
+      if (Status s = (*sink)->submit(std::move(image), frameInfo(frame)); !s) failed = s.error();
+    }
+    if (failed) return false;
+    ++written;
+    if (options.stopAtGameOver && frame.game.playMode == PlayMode::GameOver) return false;
+    return !selector.done();
+  };
+  RunSummary summary = forEachFrame(source, renderFrame, stopRequested, log);
+  if (failed) return *failed;
+  summary.framesWritten = written;
   if (Status s = (*sink)->finish(); !s) return s.error();
   return summary;
 }

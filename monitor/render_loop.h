@@ -32,6 +32,12 @@ struct RunSummary {
   std::string fatal;  // non-empty when the source ended on an error
 };
 
+// Decodes `source` with renderStream's rules (a bad message is reported with its place and
+// skipped, decoding resumes at the next full scene) and calls `onFrame` for every complete scene
+// until it returns false, the source ends or a stop is requested. framesWritten stays 0.
+RunSummary forEachFrame(PayloadSource& source, const std::function<bool(const Frame&)>& onFrame,
+                        const std::function<bool()>& stopRequested, std::ostream& log);
+
 // Builds the overlays for one frame; the default draws none.
 using OverlayBuilder = std::function<void(const Frame&, render::DrawList&)>;
 

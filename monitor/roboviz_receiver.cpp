@@ -6,7 +6,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <utility>
@@ -99,17 +101,50 @@ Result<RoboVizReceiver> RoboVizReceiver::open(const UdpReceiverOptions& options)
   return RoboVizReceiver(std::move(*socket), options);
 }
 
+bool DatagramRateLimit::admit(double now_s) {
+  if (rate_ <= 0) return true;
+  if (!started_) {
+    started_ = true;
+    last_s_ = now_s;
+  }
+  if (now_s > last_s_) {
+    // The burst is one second's worth, but at least one datagram, so rates below 1/s work.
+    tokens_ = std::min(std::max(1.0, rate_), tokens_ + (now_s - last_s_) * rate_);
+    last_s_ = now_s;
+  }
+  if (tokens_ < 1) return false;
+  tokens_ -= 1;
+  return true;
+}
+
 Result<std::size_t> RoboVizReceiver::poll() {
+  const auto now = std::chrono::steady_clock::now().time_since_epoch();
+  return poll(std::chrono::duration<double>(now).count());
+}
+
+Result<std::size_t> RoboVizReceiver::poll(double now_s) {
   loggedThisPoll_ = 0;
   std::vector<std::uint8_t> buffer(1 << 16);
   std::size_t handled = 0;
-  while (handled < options_.maxDatagramsPerPoll) {
+  std::size_t overRate = 0;
+  // Discarded datagrams are read too, so a flood cannot keep stale drawings queued.
+  while (handled + overRate < options_.maxDatagramsPerPoll) {
     auto n = socket_.receive(buffer);
     if (!n) return n.error();
     if (*n < 0) break;
+    if (!rate_.admit(now_s)) {
+      ++overRate;
+      continue;
+    }
     const auto size = std::min<std::size_t>(static_cast<std::size_t>(*n), buffer.size());
     feed(std::span<const std::uint8_t>(buffer.data(), size));
     ++handled;
+  }
+  if (overRate > 0) {
+    counters_.overRate += overRate;
+    log("roboviz: dropped " + std::to_string(overRate) + " datagrams over the rate limit of " +
+        std::to_string(static_cast<long long>(options_.maxDatagramsPerSecond)) +
+        "/s (--roboviz-rate); " + std::to_string(counters_.overRate) + " in all");
   }
   return handled;
 }

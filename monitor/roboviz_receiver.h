@@ -38,11 +38,33 @@ class UdpSocket {
   int port_ = 0;
 };
 
+// 22 agents drawing every 0.02 s cycle in 4 datagrams each send 4,400 datagrams a second.
+inline constexpr double kDefaultMaxDatagramsPerSecond = 10000;
+
 struct UdpReceiverOptions {
   std::string host = "127.0.0.1";  // loopback by default: debug drawings are not for the LAN
   int port = protocol::kRoboVizPort;
-  std::size_t maxDatagramsPerPoll = 512;  // rate limit: the rest wait in the kernel buffer
+  std::size_t maxDatagramsPerPoll = 512;  // read per poll; the rest wait in the kernel buffer
   std::size_t maxLogLinesPerPoll = 4;     // rate limit of the error log; the rest are counted
+  // RoboViz receiver: datagrams read beyond this sustained rate (with a burst of one second's
+  // worth) are discarded unparsed and counted; 0 = no limit.
+  double maxDatagramsPerSecond = kDefaultMaxDatagramsPerSecond;
+};
+
+// A token bucket over caller-given times (seconds on any monotonic clock), so tests and log
+// playback decide time and the limit stays deterministic.
+class DatagramRateLimit {
+ public:
+  explicit DatagramRateLimit(double perSecond)
+      : rate_(perSecond), tokens_(perSecond < 1 ? 1 : perSecond) {}
+  // True when one more datagram fits the rate at time now_s.
+  bool admit(double now_s);
+
+ private:
+  double rate_;
+  double tokens_;
+  double last_s_ = 0;
+  bool started_ = false;
 };
 
 struct RoboVizCounters {
@@ -51,13 +73,17 @@ struct RoboVizCounters {
   std::uint64_t droppedDatagrams = 0;  // datagrams whose tail was dropped by a parse error
   std::uint64_t oversize = 0;          // datagrams over 512 bytes: accepted, but RoboViz truncates
   std::uint64_t suppressedLogLines = 0;
+  std::uint64_t overRate = 0;  // discarded unparsed: over maxDatagramsPerSecond
   std::array<std::uint64_t, protocol::kRvDropReasonCount> byReason{};
 };
 
 class RoboVizReceiver {
  public:
   static Result<RoboVizReceiver> open(const UdpReceiverOptions& options = {});
-  // Handles every waiting datagram up to the per-poll limit; returns how many it handled.
+  // Handles every waiting datagram up to the per-poll limit; returns how many it handled
+  // (parsed, not those discarded over the rate). now_s: seconds on a monotonic clock; poll()
+  // without it reads std::chrono::steady_clock.
+  Result<std::size_t> poll(double now_s);
   Result<std::size_t> poll();
   // One datagram through the same path without a socket (RoboViz log playback, tests).
   void feed(std::span<const std::uint8_t> datagram);
@@ -71,11 +97,14 @@ class RoboVizReceiver {
 
  private:
   RoboVizReceiver(UdpSocket socket, UdpReceiverOptions options)
-      : socket_(std::move(socket)), options_(std::move(options)) {}
+      : socket_(std::move(socket)),
+        options_(std::move(options)),
+        rate_(options_.maxDatagramsPerSecond) {}
   void log(std::string line);
 
   UdpSocket socket_;
   UdpReceiverOptions options_;
+  DatagramRateLimit rate_;
   protocol::RoboVizSets sets_;
   RoboVizCounters counters_;
   std::vector<std::string> log_;

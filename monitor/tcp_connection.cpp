@@ -9,6 +9,7 @@
 
 #include <fcntl.h>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <memory>
 
@@ -32,6 +33,25 @@ int awaitConnect(int fd, std::chrono::milliseconds timeout) {
 }
 
 }  // namespace
+
+Result<Endpoint> parseEndpoint(std::string_view text, std::string_view what) {
+  const std::string where = std::string(what) + " '" + std::string(text) + "'";
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string_view::npos || colon == 0 || colon + 1 == text.size()) {
+    return Error{where + ": expected HOST:PORT"};
+  }
+  std::string host(text.substr(0, colon));
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  int port = 0;
+  const std::string_view digits = text.substr(colon + 1);
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), port);
+  if (ec != std::errc{} || end != digits.data() + digits.size() || port <= 0 || port > 65535) {
+    return Error{where + ": port must be 1..65535"};
+  }
+  return Endpoint{std::move(host), port};
+}
 
 TcpConnection::TcpConnection(TcpConnection&& other) noexcept
     : fd_(other.fd_), endpoint_(std::move(other.endpoint_)) {

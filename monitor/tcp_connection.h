@@ -17,6 +17,10 @@ struct Endpoint {
   [[nodiscard]] std::string str() const { return host + ":" + std::to_string(port); }
 };
 
+// "HOST:PORT" (the last colon splits, so "[::1]:3100" keeps its brackets off); the error names
+// `what` (the option) and the text.
+Result<Endpoint> parseEndpoint(std::string_view text, std::string_view what);
+
 class TcpConnection {
  public:
   TcpConnection() = default;
@@ -33,6 +37,8 @@ class TcpConnection {
   Result<std::size_t> receive(char* buffer, std::size_t capacity,
                               std::chrono::milliseconds timeout);
   Status sendAll(std::string_view bytes);
+  // Closes the socket now; receive() and sendAll() fail afterwards.
+  void shutdown() { close(); }
   [[nodiscard]] bool isOpen() const { return fd_ >= 0; }
   [[nodiscard]] const Endpoint& endpoint() const { return endpoint_; }
 

@@ -36,10 +36,11 @@ struct OverlayContext {
     return theme[side == Side::Right ? ThemeColour::RightTeam : ThemeColour::LeftTeam];
   }
   [[nodiscard]] float px(double v) const { return static_cast<float>(v * scale); }
-  // Text shrinks less than the layout: below 0.9 of 720 rows it would stop being legible.
-  [[nodiscard]] float textPx(double v) const {
-    return static_cast<float>(v * std::max(scale, 0.9));
-  }
+  // Text shrinks less than the frame: below 0.9 of 720 rows it would stop being legible.
+  // Screen panels are sized in the same unit as their text, so on a small frame the text still
+  // fits its panel (the panels then take a larger share of the frame, see drawLegend).
+  [[nodiscard]] double ui() const { return std::max(scale, 0.9); }
+  [[nodiscard]] float textPx(double v) const { return static_cast<float>(v * ui()); }
   // Where the frame has the player; nullopt when it does not.
   [[nodiscard]] std::optional<V3> playerPos(PlayerId id) const {
     for (const Player& p : frame.players) {
@@ -92,5 +93,7 @@ struct PanelBox {
   double x0, y0, x1, y1;
 };
 PanelBox strategyPanel(const OverlayContext& ctx, Side side);
+// The legend's box at the bottom left, or nullopt when it shows no entry.
+std::optional<PanelBox> legendPanel(const OverlayContext& ctx);
 
 }  // namespace scorpius::overlays::detail

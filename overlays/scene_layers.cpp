@@ -148,7 +148,7 @@ void drawFocus(const OverlayContext& ctx, const DecisionTrace& t) {
               std::to_string(s.stateCycles) + ")";
   }
   if (!skills.empty()) lines.emplace_back("skills: " + skills, false);
-  const double row = 17 * ctx.textPx(1), pad = 8 * ctx.scale, size = ctx.textPx(12);
+  const double row = 17 * ctx.textPx(1), pad = 8 * ctx.ui(), size = ctx.textPx(12);
   double widest = 0.0;
   for (const auto& line : lines) widest = std::max(widest, approxTextWidth(line.first, size));
   const double w = std::min(widest + 2 * pad, 0.6 * ctx.options.viewportWidth);
@@ -159,8 +159,13 @@ void drawFocus(const OverlayContext& ctx, const DecisionTrace& t) {
       line.first = line.first.substr(0, maxChars - 3) + "...";
   }
   const double h = 2 * pad + row * static_cast<double>(lines.size());
-  const double x0 = ctx.options.viewportWidth - w - 10 * ctx.scale;
-  const double y0 = ctx.options.viewportHeight - h - 10 * ctx.scale;
+  const double margin = 10 * ctx.ui();
+  const double x0 = ctx.options.viewportWidth - w - margin;
+  double y0 = ctx.options.viewportHeight - h - margin;
+  // Bottom right, or stacked above the legend when the two would overlap (a small frame).
+  if (const auto legend = legendPanel(ctx); legend && legend->x1 + margin > x0) {
+    y0 = std::max(margin, legend->y0 - h - margin);
+  }
   ctx.begin(Layer::Focus, Space::Screen, t.player, "focus");
   ctx.out.addConvexPolyFilled(rect(x0, y0, x0 + w, y0 + h), ctx.colour(ThemeColour::Panel));
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -171,40 +176,83 @@ void drawFocus(const OverlayContext& ctx, const DecisionTrace& t) {
   }
 }
 
-void drawLegend(const OverlayContext& ctx) {
-  // The entries of the layers shown; the legend alone shows every entry.
+namespace {
+
+// The legend's entries (those of the layers shown; the legend alone shows every entry) and its
+// geometry, shared by drawLegend and by the focus panel, which stacks above it.
+struct LegendLayout {
+  std::vector<const ThemeEntry*> entries;
+  PanelBox box{};
+  double pad = 0, row = 0, colW = 0, size = 0, swatch = 0;
+  std::size_t rows = 0;
+};
+
+std::optional<LegendLayout> legendLayout(const OverlayContext& ctx) {
   bool anyLayer = false;
   for (std::size_t i = 0; i < kThemeColourCount; ++i) {
     const Layer l = kThemeEntries[i].layer;
     anyLayer = anyLayer || (l != Layer::Legend && ctx.options.layers.has(l));
   }
-  std::vector<const ThemeEntry*> entries;
+  LegendLayout g;
   for (std::size_t i = 0; i < kThemeColourCount; ++i) {
     const ThemeEntry& e = kThemeEntries[i];
-    if (!e.label.empty() && (!anyLayer || ctx.options.layers.has(e.layer))) entries.push_back(&e);
+    if (!e.label.empty() && (!anyLayer || ctx.options.layers.has(e.layer))) g.entries.push_back(&e);
   }
-  if (entries.empty()) return;
-  const double size = ctx.textPx(12), swatch = 30 * ctx.scale;
+  if (g.entries.empty()) return std::nullopt;
+  g.size = ctx.textPx(12), g.swatch = 30 * ctx.ui();
   double widest = 0.0;
-  for (const ThemeEntry* e : entries) widest = std::max(widest, approxTextWidth(e->label, size));
-  const double row = 17 * ctx.textPx(1), pad = 8 * ctx.scale, colW = swatch + widest + pad;
-  // Three columns (wide and low: it covers less of the field) unless that is too wide.
-  const std::size_t kColumns = 3 * colW + pad <= 0.6 * ctx.options.viewportWidth ? 3 : 2;
-  const std::size_t rows = (entries.size() + kColumns - 1) / kColumns;
-  const double columns = static_cast<double>(std::min(kColumns, entries.size()));
-  const double w = columns * colW + pad, h = 2 * pad + row * static_cast<double>(rows);
-  const double x0 = 10 * ctx.scale, y0 = ctx.options.viewportHeight - h - 10 * ctx.scale;
+  for (const ThemeEntry* e : g.entries)
+    widest = std::max(widest, approxTextWidth(e->label, g.size));
+  g.row = 17 * ctx.textPx(1), g.pad = 8 * ctx.ui(), g.colW = g.swatch + widest + g.pad;
+  // Wide and low covers less of the field: three columns when they fit in 0.6 of the width,
+  // else as many as fit in the whole width (a small frame), at least one.
+  const double margin = 10 * ctx.ui(), width = ctx.options.viewportWidth;
+  const auto fits = [&](double columns, double share) {
+    return columns * g.colW + g.pad <= share * width - (share < 1.0 ? 0.0 : 2 * margin);
+  };
+  std::size_t columns = 3;
+  if (!fits(3, 0.6)) {
+    columns = 1;
+    for (std::size_t c = 3; c > 1; --c) {
+      if (fits(static_cast<double>(c), 1.0)) {
+        columns = c;
+        break;
+      }
+    }
+  }
+  g.rows = (g.entries.size() + columns - 1) / columns;
+  const double shown = static_cast<double>(std::min(columns, g.entries.size()));
+  const double w = shown * g.colW + g.pad, h = 2 * g.pad + g.row * static_cast<double>(g.rows);
+  const double x0 = margin, y0 = ctx.options.viewportHeight - h - margin;
+  g.box = {x0, y0, x0 + w, y0 + h};
+  return g;
+}
+
+}  // namespace
+
+std::optional<PanelBox> legendPanel(const OverlayContext& ctx) {
+  if (!ctx.options.layers.has(Layer::Legend)) return std::nullopt;
+  const auto layout = legendLayout(ctx);
+  if (!layout) return std::nullopt;
+  return layout->box;
+}
+
+void drawLegend(const OverlayContext& ctx) {
+  const auto layout = legendLayout(ctx);
+  if (!layout) return;
+  const LegendLayout& g = *layout;
   ctx.begin(Layer::Legend, Space::Screen, {}, "legend");
-  ctx.out.addConvexPolyFilled(rect(x0, y0, x0 + w, y0 + h), ctx.colour(ThemeColour::Panel));
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const double x = x0 + pad + colW * static_cast<double>(i / rows);
-    const double y = y0 + pad + row * (static_cast<double>(i % rows) + 0.5);
+  ctx.out.addConvexPolyFilled(rect(g.box.x0, g.box.y0, g.box.x1, g.box.y1),
+                              ctx.colour(ThemeColour::Panel));
+  for (std::size_t i = 0; i < g.entries.size(); ++i) {
+    const double x = g.box.x0 + g.pad + g.colW * static_cast<double>(i / g.rows);
+    const double y = g.box.y0 + g.pad + g.row * (static_cast<double>(i % g.rows) + 0.5);
     const render::Rgba c =
-        ctx.theme.colours[static_cast<std::size_t>(entries[i] - kThemeEntries.data())];
-    ctx.out.addConvexPolyFilled(rect(x, y - 4 * ctx.scale, x + 24 * ctx.scale, y + 4 * ctx.scale),
+        ctx.theme.colours[static_cast<std::size_t>(g.entries[i] - kThemeEntries.data())];
+    ctx.out.addConvexPolyFilled(rect(x, y - 4 * ctx.ui(), x + 24 * ctx.ui(), y + 4 * ctx.ui()),
                                 withAlpha(c, std::max(c.a, 0.6f)));
-    ctx.out.addText(V3(x + swatch, y, 0), std::string(entries[i]->label),
-                    ctx.colour(ThemeColour::Text), size, TextAnchor::Left);
+    ctx.out.addText(V3(x + g.swatch, y, 0), std::string(g.entries[i]->label),
+                    ctx.colour(ThemeColour::Text), g.size, TextAnchor::Left);
   }
 }
 

@@ -63,7 +63,7 @@ void drawSections(const OverlayContext& ctx, const Traces& traces) {
 }  // namespace
 
 PanelBox strategyPanel(const OverlayContext& ctx, Side side) {
-  const double w = 250 * ctx.scale, h = 112 * ctx.scale, m = 10 * ctx.scale;
+  const double w = 250 * ctx.ui(), h = 112 * ctx.ui(), m = 10 * ctx.ui();
   const double x0 = side == Side::Left ? m : ctx.options.viewportWidth - m - w;
   return {x0, m, x0 + w, m + h};
 }
@@ -75,7 +75,7 @@ void drawStrategy(const OverlayContext& ctx, const Traces& traces) {
     if (t == nullptr) continue;
     const StrategyTrace& s = t->strategy;
     const PanelBox b = strategyPanel(ctx, side);
-    const double pad = 8 * ctx.scale, row = 18 * ctx.scale;
+    const double pad = 8 * ctx.ui(), row = 18 * ctx.ui();
     ctx.begin(Layer::Strategy, Space::Screen, t->player, "strategy");
     ctx.out.addConvexPolyFilled(rect(b.x0, b.y0, b.x1, b.y1), ctx.colour(ThemeColour::Panel));
     const bool chosenOk = s.chosen >= 0 && s.chosen < 4;
@@ -87,19 +87,19 @@ void drawStrategy(const OverlayContext& ctx, const Traces& traces) {
                     "ball in Sec" + std::to_string(sectionOf(ctx.frame, side)),
                     ctx.colour(ThemeColour::Text), ctx.textPx(12), TextAnchor::TopRight);
     const double labelW = approxTextWidth("GoodToGoal", ctx.textPx(12)) + pad,
-                 barW = (b.x1 - b.x0) - labelW - 3 * pad - 34 * ctx.scale;
+                 barW = (b.x1 - b.x0) - labelW - 3 * pad - 34 * ctx.ui();
     for (int i = 0; i < 4; ++i) {
-      const double y = b.y0 + pad + 22 * ctx.scale + i * row;
+      const double y = b.y0 + pad + 22 * ctx.ui() + i * row;
       const double m = std::clamp(s.membership[static_cast<std::size_t>(i)], 0.0, 1.0);
       const double bx = b.x0 + pad + labelW;
       const bool isChosen = i == s.chosen;
       ctx.out.addText(V3(b.x0 + pad, y + row / 2, 0), std::string(kStrategyNames[i]),
                       ctx.colour(ThemeColour::Text), ctx.textPx(12), TextAnchor::Left, isChosen);
-      ctx.out.addConvexPolyFilled(rect(bx, y + 3 * ctx.scale, bx + barW, y + row - 3 * ctx.scale),
+      ctx.out.addConvexPolyFilled(rect(bx, y + 3 * ctx.ui(), bx + barW, y + row - 3 * ctx.ui()),
                                   {1.0f, 1.0f, 1.0f, 0.15f});
       if (m > 0.0) {
         ctx.out.addConvexPolyFilled(
-            rect(bx, y + 3 * ctx.scale, bx + barW * m, y + row - 3 * ctx.scale),
+            rect(bx, y + 3 * ctx.ui(), bx + barW * m, y + row - 3 * ctx.ui()),
             isChosen ? ctx.team(side) : render::Rgba{0.85f, 0.85f, 0.85f, 0.8f});
       }
       ctx.out.addText(V3(bx + barW + pad / 2, y + row / 2, 0), fixed(m, 2),
@@ -187,11 +187,11 @@ void drawOwnership(const OverlayContext& ctx, const Traces& traces) {
     const std::string text =
         own == 1 ? "ball: ours (1)" : (own == 0 ? "ball: theirs (0)" : "ball: undetermined (-1)");
     const PanelBox b = strategyPanel(ctx, side);
-    const double y0 = b.y1 + 4 * ctx.scale, y1 = y0 + 24 * ctx.scale;
+    const double y0 = b.y1 + 4 * ctx.ui(), y1 = y0 + 24 * ctx.ui();
     ctx.begin(Layer::Ownership, Space::Screen, t->player, "ownership");
     ctx.out.addConvexPolyFilled(rect(b.x0, y0, b.x1, y1), ctx.colour(ThemeColour::Panel));
-    ctx.out.addDisc(V3(b.x0 + 16 * ctx.scale, (y0 + y1) / 2, 0), 6 * ctx.scale, ctx.colour(colour));
-    ctx.out.addText(V3(b.x0 + 28 * ctx.scale, (y0 + y1) / 2, 0), text, ctx.colour(colour),
+    ctx.out.addDisc(V3(b.x0 + 16 * ctx.ui(), (y0 + y1) / 2, 0), 6 * ctx.ui(), ctx.colour(colour));
+    ctx.out.addText(V3(b.x0 + 28 * ctx.ui(), (y0 + y1) / 2, 0), text, ctx.colour(colour),
                     ctx.textPx(13), TextAnchor::Left, true);
   }
 }

@@ -10,6 +10,9 @@
 namespace scorpius::protocol {
 namespace {
 
+// Heterogeneous Nao types are 0..4 in rcssserver3d 0.7; the reader leaves room for more.
+constexpr int kMaxRobotType = 99;
+
 // Reads child i of e as a finite number or explains what is wrong at its position.
 struct ArgReader {
   std::string_view source;
@@ -71,8 +74,17 @@ Result<Effector> parseScene(SExpr e, ArgReader& args) {
   if (args.error) return *args.error;
   if (!e.child(1).isAtom()) return makeError(args.source, e.offset(), "(scene path): bad path");
   SceneCommand scene{std::string(e.child(1).atom()), -1};
-  if (e.size() == 3) scene.robotType = static_cast<int>(args.number(e, 2));
-  if (args.error) return *args.error;
+  if (e.size() == 3) {
+    // Checked before the conversion: a huge or fractional type is an error, not UB.
+    const double type = args.number(e, 2);
+    if (args.error) return *args.error;
+    if (type < 0 || type > kMaxRobotType || type != std::floor(type)) {
+      return makeError(
+          args.source, e.child(2).offset(),
+          "(scene path type): type must be an integer 0.." + std::to_string(kMaxRobotType));
+    }
+    scene.robotType = static_cast<int>(type);
+  }
   return Effector{scene};
 }
 

@@ -8,6 +8,9 @@
 namespace scorpius::protocol {
 namespace {
 
+// Wire integers larger than this are not numbers any server sends; an int holds them all.
+constexpr double kMaxWholeNumber = 1e9;
+
 class PerceptReader {
  public:
   explicit PerceptReader(std::string_view source) : source_(source) {}
@@ -25,6 +28,27 @@ class PerceptReader {
     fail(e.child(i).valid() ? e.child(i) : e,
          "(" + std::string(e.head()) + " ...): argument " + std::to_string(i) + " is not a number");
     return 0.0;
+  }
+
+  // A number stored as an int (numbers, scores, the pan/tilt the server rounds): checked
+  // before the conversion, which is undefined behaviour for values an int cannot hold.
+  int whole(SExpr e, std::size_t i, bool roundIt) {
+    const double v = number(e, i);
+    const double w = roundIt ? std::round(v) : std::trunc(v);
+    if (std::abs(w) > kMaxWholeNumber) {
+      fail(e.child(i).valid() ? e.child(i) : e, "(" + std::string(e.head()) + " ...): argument " +
+                                                    std::to_string(i) + " is out of range");
+      return 0;
+    }
+    return static_cast<int>(w);
+  }
+  int wholeField(SExpr e, std::string_view name) {
+    const SExpr f = e.find(name);
+    if (!f.valid() || f.size() != 2) {
+      field(e, name);  // reports the missing value
+      return 0;
+    }
+    return whole(f, 1, false);
   }
 
   Polar polar(SExpr e) {  // e = (pol d h v)
@@ -47,14 +71,14 @@ class PerceptReader {
 
   GameStatePercept gameState(SExpr e) {
     GameStatePercept gs;
-    if (const SExpr u = e.find("unum"); u.valid()) gs.unum = static_cast<int>(number(u, 1));
+    if (const SExpr u = e.find("unum"); u.valid()) gs.unum = whole(u, 1, false);
     if (const SExpr t = e.find("team"); t.valid()) {
       const std::string_view side = t.child(1).atom();
       gs.team = side == "left" ? Side::Left : (side == "right" ? Side::Right : Side::Unknown);
       if (gs.team == Side::Unknown) fail(t, "(GS (team ...)): expected left or right");
     }
-    if (e.find("sl").valid()) gs.scoreLeft = static_cast<int>(field(e, "sl"));
-    if (e.find("sr").valid()) gs.scoreRight = static_cast<int>(field(e, "sr"));
+    if (e.find("sl").valid()) gs.scoreLeft = wholeField(e, "sl");
+    if (e.find("sr").valid()) gs.scoreRight = wholeField(e, "sr");
     gs.gameTime_s = field(e, "t");
     const SExpr pm = e.find("pm");
     const auto mode = pm.valid() ? playModeFromName(pm.child(1).atom()) : std::nullopt;
@@ -89,8 +113,8 @@ class PerceptReader {
     AgentStatePercept a;
     const SExpr pt = e.find("pan_tilt");
     if (pt.valid() && pt.size() == 3) {
-      a.pan_deg = static_cast<int>(std::lround(number(pt, 1)));
-      a.tilt_deg = static_cast<int>(std::lround(number(pt, 2)));
+      a.pan_deg = whole(pt, 1, true);
+      a.tilt_deg = whole(pt, 2, true);
     }
     if (e.find("battery").valid()) a.battery = field(e, "battery");
     if (e.find("temp").valid()) a.temperature = field(e, "temp");
@@ -104,7 +128,7 @@ class PerceptReader {
       if (part.head() == "team") {
         p.team = std::string(part.child(1).atom());
       } else if (part.head() == "id") {
-        p.id = static_cast<int>(number(part, 1));
+        p.id = whole(part, 1, false);
       } else if (part.head() == "pol") {
         p.parts.push_back({"", polar(part)});
       } else if (part.size() == 2) {

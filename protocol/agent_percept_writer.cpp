@@ -1,6 +1,7 @@
 // appendPercept: the server-side writer of perceptor messages (agent_perceptors.h). The layout
 // copies rcssserver3d 0.7.3 byte for byte (fixtures/rcssserver3d-sphereagent-sample.txt).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,9 +18,10 @@ void appendFixed(std::string& out, double v) {
   const double rounded = std::nearbyint(scaled);
   if (!std::isfinite(v) || std::abs(scaled) > 1e15 ||
       std::abs(std::abs(scaled - rounded) - 0.5) < 1e-6) {
-    char buf[64];
+    // "%.2f" of the largest double is 313 characters ("-", 309 digits, ".00").
+    char buf[320];
     const int n = std::snprintf(buf, sizeof buf, "%.2f", v);
-    out.append(buf, static_cast<std::size_t>(n));
+    out.append(buf, std::min(static_cast<std::size_t>(n), sizeof buf - 1));
     return;
   }
   if (std::signbit(v)) out += '-';

@@ -32,6 +32,16 @@ Status MonitorDecoder::decodeHeader(SExprReader& r, MonitorMessageKind& kind) {
   return Ok{};
 }
 
+// Classifying the objects is done once per full scene anyway (frameInto reuses it).
+Status MonitorDecoder::checkRobots(std::size_t offset) {
+  const std::size_t robots = objects_.bodyCount(scene_);
+  if (robots <= limits_.maxRobots) return Ok{};
+  scene_.clear();
+  return makeError(source_, offset,
+                   "scene has " + std::to_string(robots) + " robots, more than the limit of " +
+                       std::to_string(limits_.maxRobots));
+}
+
 Status MonitorDecoder::decode(std::string_view payload) {
   lastIndex_ = nextIndex_++;
   ++stats_.messages;
@@ -39,13 +49,15 @@ Status MonitorDecoder::decode(std::string_view payload) {
   char digits[24];
   source_.append(digits, std::to_chars(digits, digits + sizeof digits, lastIndex_).ptr);
 
-  SExprReader r(payload);
+  SExprReader r(payload, limits_.maxDepth);
   Status s = readPredicates(r, source_, lastIndex_, state_);
   MonitorMessageKind kind = MonitorMessageKind::None;
   if (s) s = decodeHeader(r, kind);
   if (s) {
+    const std::size_t sceneAt = r.offset() + 1;
     s = kind == MonitorMessageKind::Full ? scene_.readFull(r, source_)
                                          : scene_.applyDelta(r, source_);
+    if (s && kind == MonitorMessageKind::Full) s = checkRobots(sceneAt);
   }
   if (s && r.next() != Token::End) {
     if (r.problem().empty()) r.fail("expected the end of the message after the node list");

@@ -33,8 +33,21 @@ struct MonitorStats {
   std::uint64_t failed = 0;      // messages that returned an error
 };
 
+// What one monitor message may hold; more is an error for that message (docs/reliability.md).
+inline constexpr std::size_t kDefaultMaxRobots = 64;  // a full match has 22
+struct MonitorLimits {
+  std::size_t maxDepth = kDefaultMaxDepth;            // nesting of the S-expression
+  std::size_t maxSceneNodes = kDefaultMaxSceneNodes;  // nodes of a full scene
+  std::size_t maxRobots = kDefaultMaxRobots;          // Naos and spheres in a full scene
+};
+
 class MonitorDecoder {
  public:
+  MonitorDecoder() = default;
+  explicit MonitorDecoder(const MonitorLimits& limits) : limits_(limits) {
+    scene_.setMaxNodes(limits.maxSceneNodes);
+  }
+
   // Decodes one payload (without its length prefix). Errors are one line:
   // "monitor message <index>: byte <offset>: <what>". After an error in the scene part the
   // scene is dropped and deltas fail until the next full scene; the game state kept so far
@@ -53,6 +66,7 @@ class MonitorDecoder {
   [[nodiscard]] bool hasScene() const { return scene_.valid(); }
   [[nodiscard]] const SceneGraph& scene() const { return scene_; }
   [[nodiscard]] MonitorMessageKind lastKind() const { return lastKind_; }
+  [[nodiscard]] const MonitorLimits& limits() const { return limits_; }
   [[nodiscard]] const MonitorStats& stats() const { return stats_; }
   // Predicates and scene items we skipped because we do not know them.
   [[nodiscard]] std::uint64_t unknownItems() const {
@@ -64,7 +78,9 @@ class MonitorDecoder {
 
  private:
   Status decodeHeader(SExprReader& r, MonitorMessageKind& kind);
+  Status checkRobots(std::size_t offset);
 
+  MonitorLimits limits_;
   MonitorState state_;
   mutable SceneGraph scene_;      // mutable: world poses are a cache filled on demand
   mutable SceneObjects objects_;  // ball/robot classification, cached per full scene

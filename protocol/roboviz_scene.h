@@ -27,8 +27,14 @@ struct RvVisible {
   std::optional<PlayerId> selected;
 };
 
+// Shapes held in all sets, front and back buffers together. RoboViz keeps every shape a sender
+// never swaps away; the cap keeps such a sender from growing the monitor without bound.
+inline constexpr std::size_t kDefaultMaxRvShapes = 65536;
+
 class RoboVizSets {
  public:
+  RoboVizSets() = default;
+  explicit RoboVizSets(std::size_t maxShapes) : maxShapes_(maxShapes) {}
   void apply(const RoboVizCommand& command);
   void apply(const std::vector<RoboVizCommand>& commands) {
     for (const auto& c : commands) apply(c);
@@ -36,6 +42,9 @@ class RoboVizSets {
   [[nodiscard]] RvVisible visible() const;
   [[nodiscard]] const std::map<std::string, RvBufferedSet>& sets() const { return sets_; }
   [[nodiscard]] std::size_t swapsApplied() const { return swaps_; }
+  // Shapes refused because the sets held maxShapes already.
+  [[nodiscard]] std::uint64_t droppedShapes() const { return droppedShapes_; }
+  [[nodiscard]] std::size_t shapeCount() const { return shapes_; }
 
  private:
   void swap(const std::string& prefix);
@@ -45,6 +54,9 @@ class RoboVizSets {
   std::map<int, RvAgentAnnotation> agentAnnotations_;
   std::optional<PlayerId> selected_;
   std::size_t swaps_ = 0;
+  std::size_t maxShapes_ = kDefaultMaxRvShapes;
+  std::size_t shapes_ = 0;  // in all front and back buffers
+  std::uint64_t droppedShapes_ = 0;
 };
 
 }  // namespace scorpius::protocol

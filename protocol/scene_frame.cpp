@@ -111,6 +111,11 @@ void SceneObjects::classify(const SceneGraph& scene) {
   generation_ = scene.generation();
 }
 
+std::size_t SceneObjects::bodyCount(const SceneGraph& scene) {
+  if (scene.generation() != generation_) classify(scene);
+  return bodies_.size();
+}
+
 void SceneObjects::extract(SceneGraph& scene, Frame& frame) {
   if (scene.generation() != generation_) classify(scene);
   const std::vector<Eigen::Isometry3d>& world = scene.worldPoses();

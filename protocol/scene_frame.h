@@ -28,6 +28,8 @@ class SceneObjects {
   // Fills frame.ball and frame.players from the scene, reusing the vectors and strings already
   // in `frame` so a steady stream of frames does not allocate. Leaves the other fields alone.
   void extract(SceneGraph& scene, Frame& frame);
+  // Robots (Naos and spheres) in the scene, classifying it first when it changed.
+  std::size_t bodyCount(const SceneGraph& scene);
 
  private:
   struct PartRef {

@@ -84,6 +84,9 @@ class SceneReader {
   bool expectNd() { return r_.next() == Token::Atom && r_.atom() == "nd"; }
 
   bool readFullNode(std::uint32_t parent) {
+    if (g_.nodes_.size() >= g_.maxNodes_) {
+      return fail("scene has more than " + std::to_string(g_.maxNodes_) + " nodes (the limit)");
+    }
     const auto index = static_cast<std::uint32_t>(g_.nodes_.size());
     g_.nodes_.emplace_back();
     g_.nodes_[index].parent = parent;

@@ -28,6 +28,9 @@ enum class SceneNodeKind : std::uint8_t {
 };
 
 inline constexpr std::uint32_t kNoParent = 0xffffffffu;
+// A full 11 v 11 Nao scene has about 1,200 nodes (61 for the field, 51 per robot); the cap keeps
+// a hostile "(nd)(nd)..." message of 64 MiB from becoming gigabytes of nodes.
+inline constexpr std::size_t kDefaultMaxSceneNodes = 16384;
 
 struct TextRef {  // a string in SceneGraph's pool
   std::uint32_t offset = 0;
@@ -66,6 +69,9 @@ class SceneGraph {
 
   [[nodiscard]] bool valid() const { return valid_; }
   void clear();
+  // A full scene with more nodes than this fails ("scene has more than N nodes").
+  void setMaxNodes(std::size_t maxNodes) { maxNodes_ = maxNodes; }
+  [[nodiscard]] std::size_t maxNodes() const { return maxNodes_; }
 
   [[nodiscard]] const std::vector<SceneNode>& nodes() const { return nodes_; }
   [[nodiscard]] std::string_view text(TextRef ref) const {
@@ -95,6 +101,7 @@ class SceneGraph {
   std::vector<TextRef> materials_;
   std::string pool_;
   std::size_t topLevelCount_ = 0;
+  std::size_t maxNodes_ = kDefaultMaxSceneNodes;
   bool valid_ = false;
   std::uint64_t generation_ = 0;
   std::uint64_t unknownItems_ = 0;

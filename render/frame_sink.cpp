@@ -1,7 +1,9 @@
 #include "render/frame_sink.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <system_error>
 
 namespace scorpius::render {
@@ -126,6 +128,30 @@ Image FrameSink::takeSpareImage() {
   return spare;
 }
 
+// A full disk can cut a line short: the index is cut back to its last whole line, so every
+// line a reader finds names a finished PNG, and nothing is indexed after the failure.
+void FrameSink::appendIndexLine(const FrameInfo& info) {
+  const std::string line = indexLine(fileNameFor(info.cycle), info) + '\n';
+  errno = 0;
+  index_ << line;
+  index_.flush();
+  if (index_) {
+    indexBytes_ += line.size();
+    return;
+  }
+  const int error = errno;
+  indexClosed_ = true;
+  index_.close();
+  const std::filesystem::path path = options_.dir / "index.jsonl";
+  std::error_code ec;
+  std::filesystem::resize_file(path, indexBytes_, ec);
+  if (!firstError_) {
+    firstError_ = Error{path.string() +
+                        ": write failed: " + (error != 0 ? std::strerror(error) : "unknown error") +
+                        "; the index keeps the " + std::to_string(nextIndexed_) + " frames before"};
+  }
+}
+
 void FrameSink::complete(Job job, const Status& status) {
   std::lock_guard lock(mutex_);
   if (!status && !firstError_) firstError_ = status.error();
@@ -137,13 +163,7 @@ void FrameSink::complete(Job job, const Status& status) {
   while (!done_.empty() && done_.begin()->first == nextIndexed_) {
     const auto& entry = done_.begin()->second;
     if (!entry) indexClosed_ = true;  // nothing after a failed frame is indexed
-    if (entry && !indexClosed_) {
-      index_ << indexLine(fileNameFor(entry->cycle), *entry) << '\n';
-      index_.flush();
-      if (!index_ && !firstError_) {
-        firstError_ = Error{(options_.dir / "index.jsonl").string() + ": write failed"};
-      }
-    }
+    if (entry && !indexClosed_) appendIndexLine(*entry);
     done_.erase(done_.begin());
     ++nextIndexed_;
   }

@@ -70,6 +70,7 @@ class FrameSink {
   void workerLoop();
   Status writeFrame(const Job& job) const;
   void complete(Job job, const Status& status);
+  void appendIndexLine(const FrameInfo& info);
 
   FrameSinkOptions options_;
   std::ofstream index_;
@@ -80,7 +81,8 @@ class FrameSink {
       done_;  // finished out of order; nullopt = failed
   std::uint64_t nextSequence_ = 0;
   std::uint64_t nextIndexed_ = 0;
-  std::vector<Image> spares_;  // encoded images kept for reuse, at most queueCapacity
+  std::uint64_t indexBytes_ = 0;  // bytes of whole lines in index.jsonl
+  std::vector<Image> spares_;     // encoded images kept for reuse, at most queueCapacity
   std::optional<Error> firstError_;
   bool indexClosed_ = false;
   bool stopping_ = false;

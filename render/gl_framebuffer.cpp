@@ -53,6 +53,7 @@ Result<GlFramebuffer> GlFramebuffer::create(int width, int height, bool msaa) {
 GlFramebuffer::~GlFramebuffer() {
   release(resolved_);
   release(multisampled_);
+  release(background_);
 }
 
 GlFramebuffer::GlFramebuffer(GlFramebuffer&& other) noexcept
@@ -60,11 +61,40 @@ GlFramebuffer::GlFramebuffer(GlFramebuffer&& other) noexcept
       height_(other.height_),
       resolved_(std::exchange(other.resolved_, Target{})),
       multisampled_(std::exchange(other.multisampled_, Target{})),
+      background_(std::exchange(other.background_, Target{})),
       scratch_(std::move(other.scratch_)) {}
 
+GLuint GlFramebuffer::drawingFbo() const {
+  return multisampled_.fbo != 0 ? multisampled_.fbo : resolved_.fbo;
+}
+
 void GlFramebuffer::bindForDrawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, multisampled_.fbo != 0 ? multisampled_.fbo : resolved_.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, drawingFbo());
   glViewport(0, 0, width_, height_);
+}
+
+// Colour, depth and stencil, same size and format: llvmpipe turns this blit into a plain copy.
+void GlFramebuffer::copy(GLuint from, GLuint to) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+}
+
+Status GlFramebuffer::saveBackground() {
+  if (background_.fbo == 0) {
+    auto target = makeTarget(width_, height_, multisampled_.fbo != 0 ? 4 : 0);
+    if (!target) return target.error();
+    background_ = *target;
+  }
+  copy(drawingFbo(), background_.fbo);
+  bindForDrawing();
+  return Ok{};
+}
+
+void GlFramebuffer::restoreBackground() const {
+  copy(background_.fbo, drawingFbo());
+  bindForDrawing();
 }
 
 void GlFramebuffer::readInto(Image& out) {

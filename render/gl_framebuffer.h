@@ -21,6 +21,12 @@ class GlFramebuffer {
   GlFramebuffer& operator=(const GlFramebuffer&) = delete;
 
   void bindForDrawing() const;
+  // The static background (sky, grass, markings) of a camera that does not move: saved once
+  // after it is drawn, then copied back at the start of each frame instead of being drawn
+  // again (a 0.5 ms copy for 4-5 ms of fill at 720p). A copy of the same bytes, so the frame is
+  // bit-identical to a drawn one. Both leave the drawing framebuffer bound.
+  Status saveBackground();
+  void restoreBackground() const;
   // Resolves (MSAA) and reads the frame back into `out`, rows top to bottom.
   void readInto(Image& out);
 
@@ -31,11 +37,14 @@ class GlFramebuffer {
   };
   static Result<Target> makeTarget(int width, int height, int samples);
   static void release(Target& target);
+  [[nodiscard]] GLuint drawingFbo() const;
+  void copy(GLuint from, GLuint to) const;
 
   int width_ = 0;
   int height_ = 0;
   Target resolved_;
   Target multisampled_;  // fbo 0 when MSAA is off
+  Target background_;    // fbo 0 until saveBackground(); as many samples as the drawing one
   std::vector<std::uint8_t> scratch_;
 };
 

@@ -45,15 +45,24 @@ void main() {
 }
 )";
 
-constexpr const char* kUnlitFragment = R"(#version 330 core
+// Two unlit fragment shaders rather than one with a "textured" switch: llvmpipe executes both
+// sides of a branch, so the switch made every grass and overlay pixel pay for a texture fetch.
+constexpr const char* kPlainFragment = R"(#version 330 core
 in vec4 v_colour;
 in vec2 v_uv;
-uniform int u_textured;
-uniform sampler2D u_atlas;
 out vec4 o_colour;
 void main() {
   o_colour = v_colour;
-  if (u_textured == 1) o_colour.a *= texture(u_atlas, v_uv).r;
+}
+)";
+
+constexpr const char* kTexturedFragment = R"(#version 330 core
+in vec4 v_colour;
+in vec2 v_uv;
+uniform sampler2D u_atlas;
+out vec4 o_colour;
+void main() {
+  o_colour = vec4(v_colour.rgb, v_colour.a * texture(u_atlas, v_uv).r);
 }
 )";
 
@@ -110,8 +119,11 @@ Result<GlProgram> GlProgram::build(const std::string& name, const char* vertexSo
 Result<GlProgram> buildLitProgram() {
   return GlProgram::build("lit", kLitVertex, kLitFragment);
 }
-Result<GlProgram> buildUnlitProgram() {
-  return GlProgram::build("unlit", kUnlitVertex, kUnlitFragment);
+Result<GlProgram> buildPlainProgram() {
+  return GlProgram::build("plain", kUnlitVertex, kPlainFragment);
+}
+Result<GlProgram> buildTexturedProgram() {
+  return GlProgram::build("textured", kUnlitVertex, kTexturedFragment);
 }
 
 }  // namespace scorpius::render

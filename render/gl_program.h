@@ -1,6 +1,6 @@
 #pragma once
-// GlProgram: a linked GLSL program and its uniform locations; the two programs the renderer
-// uses (lit meshes, unlit coloured/textured triangles and lines) are built by name.
+// GlProgram: a linked GLSL program and its uniform locations; the three programs the renderer
+// uses (lit meshes, plain coloured triangles and lines, glyph-textured quads) are built by name.
 
 #include <string>
 
@@ -30,7 +30,9 @@ class GlProgram {
 
 // Lambert-lit meshes: attributes 0 = position, 1 = normal; uniforms u_mvp, u_normal, u_colour.
 Result<GlProgram> buildLitProgram();
-// Unlit vertices: 0 = position, 1 = colour, 2 = atlas uv; uniforms u_mvp, u_textured, u_atlas.
-Result<GlProgram> buildUnlitProgram();
+// Unlit vertices: 0 = position, 1 = colour, 2 = atlas uv; uniform u_mvp. The plain program
+// draws the vertex colour; the textured one multiplies its alpha by the R8 atlas (u_atlas).
+Result<GlProgram> buildPlainProgram();
+Result<GlProgram> buildTexturedProgram();
 
 }  // namespace scorpius::render

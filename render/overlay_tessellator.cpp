@@ -28,10 +28,48 @@ struct Tessellator {
                                        double radius) const {
     return at(centre + Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0) * radius);
   }
-  [[nodiscard]] int segmentsFor(double sweep_rad, double radius) const {
-    const double perFullCircle = space == Space::World ? 48.0 : std::clamp(radius, 16.0, 96.0);
+  // Pixels per metre (World) or 1 (Screen) at `p`: round shapes get as many segments as they
+  // are pixels in radius (12..48 in the world, 16..96 on screen), so a 6 px home ring is not
+  // drawn with 48 sub-pixel segments, each of which llvmpipe sets up like a long one.
+  [[nodiscard]] double pixelsPerUnit(const Eigen::Vector3d& p) const {
+    if (space == Space::Screen) return 1.0;
+    if (camera.orthographic) return camera.pixelsPerMetreAtUnitDistance;
+    const double distance = std::max((p.cast<float>() - camera.eye).norm(), 0.1f);
+    return camera.pixelsPerMetreAtUnitDistance / distance;
+  }
+  [[nodiscard]] int segmentsFor(double sweep_rad, double radius, const Eigen::Vector3d& c) const {
+    const double radius_px = radius * pixelsPerUnit(c);
+    const double perFullCircle =
+        space == Space::World ? std::clamp(radius_px, 12.0, 48.0) : std::clamp(radius, 16.0, 96.0);
     return std::max(
         2, static_cast<int>(std::ceil(perFullCircle * sweep_rad / (2 * std::numbers::pi))));
+  }
+
+  // Fans become triangle lists and strips or loops line lists, the same triangles and segments
+  // in the same order, so consecutive commands of one style share a draw call.
+  void fan(const Eigen::Vector3f& hub, const std::vector<Eigen::Vector3f>& rim) {
+    batch.begin(GL_TRIANGLES, space);
+    for (std::size_t i = 0; i + 1 < rim.size(); ++i) {
+      batch.add(hub, colour);
+      batch.add(rim[i], colour);
+      batch.add(rim[i + 1], colour);
+    }
+  }
+  void segments(const std::vector<Eigen::Vector3f>& points, bool closed, float width_px) {
+    batch.begin(GL_LINES, space, width_px);
+    const std::size_t n = points.size();
+    for (std::size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
+      batch.add(points[i], colour);
+      batch.add(points[(i + 1) % n], colour);
+    }
+  }
+  [[nodiscard]] std::vector<Eigen::Vector3f> arc(const Eigen::Vector3d& centre, double start,
+                                                 double sweep, double radius, int n,
+                                                 bool last) const {
+    std::vector<Eigen::Vector3f> points;
+    for (int i = 0; i < n + (last ? 1 : 0); ++i)
+      points.push_back(around(centre, start + sweep * i / n, radius));
+    return points;
   }
 
   void operator()(const Line& line) {
@@ -41,35 +79,30 @@ struct Tessellator {
   }
   void operator()(const Polyline& line) {
     if (line.points.size() < 2) return;
-    batch.begin(line.closed ? GL_LINE_LOOP : GL_LINE_STRIP, space, line.width_px);
-    for (const auto& p : line.points) batch.add(at(p), colour);
+    std::vector<Eigen::Vector3f> points;
+    for (const auto& p : line.points) points.push_back(at(p));
+    segments(points, line.closed, line.width_px);
   }
   void operator()(const ConvexPolyFilled& poly) {
     if (poly.points.size() < 3) return;
-    batch.begin(GL_TRIANGLE_FAN, space);
-    for (const auto& p : poly.points) batch.add(at(p), colour);
+    std::vector<Eigen::Vector3f> rim;
+    for (std::size_t i = 1; i < poly.points.size(); ++i) rim.push_back(at(poly.points[i]));
+    fan(at(poly.points[0]), rim);
   }
   void operator()(const Disc& disc) {
-    const int n = segmentsFor(2 * std::numbers::pi, disc.radius);
+    const int n = segmentsFor(2 * std::numbers::pi, disc.radius, disc.centre);
     if (disc.filled) {
-      batch.begin(GL_TRIANGLE_FAN, space);
-      batch.add(at(disc.centre), colour);
-      for (int i = 0; i <= n; ++i)
-        batch.add(around(disc.centre, 2 * std::numbers::pi * i / n, disc.radius), colour);
+      fan(at(disc.centre), arc(disc.centre, 0.0, 2 * std::numbers::pi, disc.radius, n, true));
     } else {
-      batch.begin(GL_LINE_LOOP, space, disc.width_px);
-      for (int i = 0; i < n; ++i)
-        batch.add(around(disc.centre, 2 * std::numbers::pi * i / n, disc.radius), colour);
+      segments(arc(disc.centre, 0.0, 2 * std::numbers::pi, disc.radius, n, false), true,
+               disc.width_px);
     }
   }
   void operator()(const Cone& cone) {
     const double sweep = 2.0 * std::clamp(cone.halfAngle_rad, 0.0, std::numbers::pi);
-    const int n = segmentsFor(sweep, cone.length);
-    batch.begin(GL_TRIANGLE_FAN, space);
-    batch.add(at(cone.apex), colour);
+    const int n = segmentsFor(sweep, cone.length, cone.apex);
     const double start = cone.direction_rad - sweep / 2.0;
-    for (int i = 0; i <= n; ++i)
-      batch.add(around(cone.apex, start + sweep * i / n, cone.length), colour);
+    fan(at(cone.apex), arc(cone.apex, start, sweep, cone.length, n, true));
   }
   void operator()(const Text& text) {
     Eigen::Vector2f pos(static_cast<float>(text.pos.x()), static_cast<float>(text.pos.y()));

@@ -47,29 +47,36 @@ Eigen::Matrix4f screenProjection(int width, int height) {
 }  // namespace
 
 struct Renderer::Gpu {
-  Gpu(std::unique_ptr<GlContext> c, GlProgram l, GlProgram u, MeshLibrary m,
+  Gpu(std::unique_ptr<GlContext> c, GlProgram l, GlProgram p, GlProgram t, MeshLibrary m,
       std::unique_ptr<FontAtlas> f, GlFramebuffer fb)
       : context(std::move(c)),
         lit(std::move(l)),
-        unlit(std::move(u)),
+        plain(std::move(p)),
+        textured(std::move(t)),
+        unlit{plain.id(), plain.uniform("u_mvp"), textured.id(), textured.uniform("u_mvp")},
         meshes(std::move(m)),
         fonts(std::move(f)),
         framebuffer(std::move(fb)) {}
   std::unique_ptr<GlContext> context;
-  GlProgram lit, unlit;
+  GlProgram lit, plain, textured;
+  UnlitPrograms unlit;
   MeshLibrary meshes;
   std::unique_ptr<FontAtlas> fonts;
   GlFramebuffer framebuffer;
   FieldGeometry builtField;
   bool fieldBuilt = false;
+  // The background is saved when the same view comes twice in a row (a fixed camera), so a
+  // moving camera (ball-follow) does not pay for a copy it never reuses.
+  bool backgroundSaved = false;
+  Eigen::Matrix4f backgroundView = Eigen::Matrix4f::Zero();
+  Eigen::Matrix4f lastView = Eigen::Matrix4f::Zero();
   VertexBatch grass, markings, nets, overlays, labels;
   VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream;
   std::vector<MeshInstance> instances;
 
   void rebuildField(const FieldGeometry& field);
+  Status drawBackground(const Eigen::Matrix4f& vp);
   void drawLit(const CameraView& camera);
-  void drawUnlit(VertexStream& stream, const VertexBatch& batch, Space space,
-                 const Eigen::Matrix4f& mvp);
 };
 
 void Renderer::Gpu::rebuildField(const FieldGeometry& field) {
@@ -84,6 +91,31 @@ void Renderer::Gpu::rebuildField(const FieldGeometry& field) {
   netsStream.upload(nets);
   builtField = field;
   fieldBuilt = true;
+  backgroundSaved = false;
+}
+
+// Sky, grass and markings: drawn, or copied from the saved background of the same view.
+Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp) {
+  const bool sameAsLast = vp == lastView;
+  lastView = vp;
+  if (backgroundSaved && vp == backgroundView) {
+    framebuffer.restoreBackground();
+    return Ok{};
+  }
+  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  grassStream.draw(grass, Space::World, unlit, vp);
+  glDisable(GL_DEPTH_TEST);  // markings lie on the grass: nothing else is drawn yet
+  markingsStream.draw(markings, Space::World, unlit, vp);
+  if (!sameAsLast) return Ok{};
+  if (auto saved = framebuffer.saveBackground(); !saved) return saved;
+  backgroundSaved = true;
+  backgroundView = vp;
+  return Ok{};
 }
 
 void Renderer::Gpu::drawLit(const CameraView& camera) {
@@ -91,21 +123,23 @@ void Renderer::Gpu::drawLit(const CameraView& camera) {
   const GLint mvpAt = lit.uniform("u_mvp"), normalAt = lit.uniform("u_normal");
   const GLint colourAt = lit.uniform("u_colour");
   const Eigen::Matrix4f vp = camera.viewProjection();
+  // Every model is closed and wound counter-clockwise seen from outside, so back faces are
+  // always hidden: culling them halves llvmpipe's triangle setup for the players. A mirroring
+  // transform (negative determinant) turns the winding round.
+  glEnable(GL_CULL_FACE);
   for (const MeshInstance& instance : instances) {
     const Eigen::Matrix4f mvp = vp * instance.world;
-    const Eigen::Matrix3f normal = instance.world.block<3, 3>(0, 0).inverse().transpose();
+    const Eigen::Matrix3f linear = instance.world.block<3, 3>(0, 0);
+    glFrontFace(linear.determinant() < 0.0f ? GL_CW : GL_CCW);
+    const Eigen::Matrix3f normal = linear.inverse().transpose();
     glUniformMatrix4fv(mvpAt, 1, GL_FALSE, mvp.data());
     glUniformMatrix3fv(normalAt, 1, GL_FALSE, normal.data());
     glUniform4f(colourAt, instance.colour.r, instance.colour.g, instance.colour.b,
                 instance.colour.a);
     meshes.draw(instance.model);
   }
-}
-
-void Renderer::Gpu::drawUnlit(VertexStream& stream, const VertexBatch& batch, Space space,
-                              const Eigen::Matrix4f& mvp) {
-  glUseProgram(unlit.id());
-  stream.draw(batch, space, unlit.uniform("u_mvp"), unlit.uniform("u_textured"), mvp);
+  glFrontFace(GL_CCW);
+  glDisable(GL_CULL_FACE);
 }
 
 Status validateRenderOptions(const RenderOptions& options) {
@@ -122,16 +156,19 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RenderOptions& options)
   if (!context) return context.error();
   auto lit = buildLitProgram();
   if (!lit) return lit.error();
-  auto unlit = buildUnlitProgram();
-  if (!unlit) return unlit.error();
+  auto plain = buildPlainProgram();
+  if (!plain) return plain.error();
+  auto textured = buildTexturedProgram();
+  if (!textured) return textured.error();
   auto meshes = MeshLibrary::load(options.assetDir);
   if (!meshes) return meshes.error();
   auto framebuffer = GlFramebuffer::create(options.width, options.height, options.msaa);
   if (!framebuffer) return framebuffer.error();
-  auto gpu = std::make_unique<Gpu>(std::move(*context), std::move(*lit), std::move(*unlit),
-                                   std::move(*meshes), std::move(*fonts), std::move(*framebuffer));
-  glUseProgram(gpu->unlit.id());
-  glUniform1i(gpu->unlit.uniform("u_atlas"), 0);
+  auto gpu = std::make_unique<Gpu>(std::move(*context), std::move(*lit), std::move(*plain),
+                                   std::move(*textured), std::move(*meshes), std::move(*fonts),
+                                   std::move(*framebuffer));
+  glUseProgram(gpu->textured.id());
+  glUniform1i(gpu->textured.uniform("u_atlas"), 0);
   return std::unique_ptr<Renderer>(new Renderer(options, std::move(gpu)));
 }
 
@@ -172,27 +209,22 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.labelStream.upload(g.labels);
 
   g.framebuffer.bindForDrawing();
-  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
+  if (auto drawn = g.drawBackground(vp); !drawn) return drawn;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  g.drawUnlit(g.grassStream, g.grass, Space::World, vp);
-  glDisable(GL_DEPTH_TEST);  // markings lie on the grass: nothing else is drawn yet
-  g.drawUnlit(g.markingsStream, g.markings, Space::World, vp);
-  glEnable(GL_DEPTH_TEST);
   g.drawLit(camera);
   // Translucent things test depth but do not write it, so they never hide each other.
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
-  g.drawUnlit(g.netsStream, g.nets, Space::World, vp);
-  g.drawUnlit(g.overlayStream, g.overlays, Space::World, vp);
+  g.netsStream.draw(g.nets, Space::World, g.unlit, vp);
+  g.overlayStream.draw(g.overlays, Space::World, g.unlit, vp);
   glDisable(GL_DEPTH_TEST);
-  g.drawUnlit(g.labelStream, g.labels, Space::Screen, screen);
-  g.drawUnlit(g.overlayStream, g.overlays, Space::Screen, screen);
+  g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
+  g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
   glDepthMask(GL_TRUE);
   g.framebuffer.readInto(out);
   const GLenum error = glGetError();

@@ -5,6 +5,13 @@
 namespace scorpius::render {
 
 void VertexBatch::begin(GLenum mode, Space space, float lineWidth_px, GLuint texture) {
+  if (!ranges_.empty() && (mode == GL_TRIANGLES || mode == GL_LINES)) {
+    const DrawRange& last = ranges_.back();
+    if (last.mode == mode && last.space == space && last.texture == texture &&
+        last.lineWidth_px == lineWidth_px) {
+      return;  // continue the previous range: same state, so one draw call
+    }
+  }
   ranges_.push_back(
       DrawRange{mode, static_cast<GLint>(vertices_.size()), 0, lineWidth_px, space, texture});
 }
@@ -58,18 +65,23 @@ void VertexStream::upload(const VertexBatch& batch) {
   glBufferData(GL_ARRAY_BUFFER, bytes, batch.vertices().data(), GL_STREAM_DRAW);
 }
 
-void VertexStream::draw(const VertexBatch& batch, Space space, GLint mvpLocation,
-                        GLint texturedLocation, const Eigen::Matrix4f& mvp) const {
+void VertexStream::draw(const VertexBatch& batch, Space space, const UnlitPrograms& programs,
+                        const Eigen::Matrix4f& mvp) const {
   glBindVertexArray(vao_);
-  glUniformMatrix4fv(mvpLocation, 1, GL_FALSE, mvp.data());
-  GLuint boundTexture = 0;
-  glUniform1i(texturedLocation, 0);
+  GLuint boundProgram = 0, boundTexture = 0;
   for (const DrawRange& range : batch.ranges()) {
     if (range.space != space || range.count == 0) continue;
-    if (range.texture != boundTexture) {
+    const bool textured = range.texture != 0;
+    const GLuint program = textured ? programs.textured : programs.plain;
+    if (program != boundProgram) {
+      boundProgram = program;
+      glUseProgram(program);
+      glUniformMatrix4fv(textured ? programs.texturedMvp : programs.plainMvp, 1, GL_FALSE,
+                         mvp.data());
+    }
+    if (textured && range.texture != boundTexture) {
       boundTexture = range.texture;
-      if (boundTexture != 0) glBindTexture(GL_TEXTURE_2D, boundTexture);
-      glUniform1i(texturedLocation, boundTexture != 0 ? 1 : 0);
+      glBindTexture(GL_TEXTURE_2D, boundTexture);
     }
     if (range.mode == GL_LINES || range.mode == GL_LINE_STRIP || range.mode == GL_LINE_LOOP) {
       glLineWidth(range.lineWidth_px);

@@ -1,7 +1,9 @@
 #pragma once
 // VertexBatch: unlit triangles, lines and glyph quads collected on the CPU, uploaded in one
-// buffer and drawn as ranges (one draw call per DrawList command measured no slower than
-// batching, rendering-stack.md 2.1, and keeps line widths and blending per command).
+// buffer and drawn as ranges. Consecutive GL_TRIANGLES or GL_LINES ranges with the same space,
+// line width and texture share one range (one draw call): drawing order, and so blending, stay
+// exactly those of the commands, and each draw call llvmpipe is spared saves 2-3 us
+// (docs/rendering.md, Performance).
 
 #include <cstdint>
 #include <vector>
@@ -30,7 +32,8 @@ struct DrawRange {
 
 class VertexBatch {
  public:
-  // Starts a range; vertices added until the next begin() belong to it.
+  // Starts a range; vertices added until the next begin() belong to it. A GL_TRIANGLES or
+  // GL_LINES range continues the previous one when mode, space, width and texture match.
   void begin(GLenum mode, Space space, float lineWidth_px = 1.0f, GLuint texture = 0);
   void add(const Eigen::Vector3f& p, const Rgba& c, float u = 0.0f, float v = 0.0f);
   void addQuad(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
@@ -45,6 +48,16 @@ class VertexBatch {
   std::vector<DrawRange> ranges_;
 };
 
+// The two unlit programs: untextured ranges use the plain one, whose fragment shader is only a
+// colour (llvmpipe runs both sides of a shader branch, so one program with a "textured" switch
+// paid for a texture fetch on every grass and overlay pixel); glyph quads use the textured one.
+struct UnlitPrograms {
+  GLuint plain = 0;
+  GLint plainMvp = -1;
+  GLuint textured = 0;
+  GLint texturedMvp = -1;
+};
+
 // The GPU side: a VAO and a stream buffer re-filled each time a batch is drawn.
 class VertexStream {
  public:
@@ -54,8 +67,9 @@ class VertexStream {
   VertexStream& operator=(const VertexStream&) = delete;
 
   void upload(const VertexBatch& batch);
-  // Draws the uploaded ranges of one space with `mvp` (the program must be bound).
-  void draw(const VertexBatch& batch, Space space, GLint mvpLocation, GLint texturedLocation,
+  // Draws the uploaded ranges of one space with `mvp`, switching programs only where a range's
+  // texturing differs from the previous one.
+  void draw(const VertexBatch& batch, Space space, const UnlitPrograms& programs,
             const Eigen::Matrix4f& mvp) const;
 
  private:

@@ -12,6 +12,7 @@ scorpius_library(sim
     match_server.cpp
     monitor_view.cpp
     trainer_commands.cpp
+    tcp_listener.cpp
     monitor_gateway.cpp
     match_log.cpp
   PUBLIC_DEPS soccer protocol

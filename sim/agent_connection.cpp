@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 
 namespace scorpius::sim {
@@ -135,9 +136,13 @@ class TcpConnection final : public AgentConnection {
   bool poll(std::deque<std::string>& inbox) override {
     if (fd_ < 0) return false;
     char buf[16384];
-    for (;;) {
-      const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+    // A flooding peer could keep the socket readable forever: read at most this much per poll
+    // and leave the rest in the kernel, so the server gets to count (and drop) the flood.
+    std::size_t budget = kMaxReadPerPoll;
+    while (budget > 0) {
+      const ssize_t n = ::recv(fd_, buf, std::min(sizeof buf, budget), MSG_DONTWAIT);
       if (n > 0) {
+        budget -= static_cast<std::size_t>(n);
         if (auto st = frames_.feed({buf, static_cast<std::size_t>(n)}); !st) {
           closeReason_ = st.error().message;  // the assembler fails only on an oversized length
           oversized_ = true;
@@ -180,6 +185,7 @@ class TcpConnection final : public AgentConnection {
 
  private:
   static constexpr std::size_t kMaxPendingBytes = 1 << 20;
+  static constexpr std::size_t kMaxReadPerPoll = 1 << 20;
 
   bool flush() {
     while (!pending_.empty()) {

@@ -2,18 +2,13 @@
 
 #include "sim/match_server.h"
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
 #include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <iostream>
 
-#include "protocol/sexpr.h"
+#include "protocol/sexpr_reader.h"
 
 namespace scorpius::sim {
 namespace {
@@ -28,9 +23,7 @@ MatchServer::MatchServer(SimParams params, std::uint64_t seed, MatchServerConfig
       config_(std::move(config)),
       doorbell_(std::make_shared<Doorbell>()) {}
 
-MatchServer::~MatchServer() {
-  if (listenFd_ >= 0) ::close(listenFd_);
-}
+MatchServer::~MatchServer() = default;
 
 void MatchServer::say(const std::string& line) const {
   const std::string full = "sim: cycle " + std::to_string(state_.cycle) + ": " + line;
@@ -49,50 +42,26 @@ std::unique_ptr<protocol::AgentPort> MatchServer::connectInProcess() {
 }
 
 Status MatchServer::listen(const std::string& host, std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return Error{"agent gateway: socket() failed"};
-  const int one = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(port);
-  if (::inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
-    ::close(fd);
-    return Error{"agent gateway: " + host + ": not an IPv4 address"};
-  }
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 32) != 0) {
-    ::close(fd);
-    return Error{"agent gateway: " + host + ":" + std::to_string(port) + ": cannot listen"};
-  }
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  tcpPort_ = ntohs(addr.sin_port);
-  listenFd_ = fd;
-  return Ok{};
+  return listener_.listen(host, port, "agent gateway");
 }
 
 void MatchServer::acceptTcp() {
-  if (listenFd_ < 0) return;
-  for (;;) {
-    sockaddr_in peer{};
-    socklen_t len = sizeof peer;
-    const int fd = ::accept(listenFd_, reinterpret_cast<sockaddr*>(&peer), &len);
-    if (fd < 0) return;
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    const int one = 1;
-    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    char ip[INET_ADDRSTRLEN] = {};
-    ::inet_ntop(AF_INET, &peer.sin_addr, ip, sizeof ip);
-    const std::string name = std::string(ip) + ":" + std::to_string(ntohs(peer.sin_port));
-    peers_.push_back(
-        {makeTcpConnection(fd, name, static_cast<std::size_t>(params_.maxMessageBytes)),
-         addAgent(state_),
-         {},
-         {},
-         0,
-         true});
-    say("agent connected: tcp " + name);
+  while (auto socket = listener_.accept()) {
+    if (connectedAgents() >= config_.maxConnections) {
+      ::close(socket->fd);
+      ++state_.warnings.refusedConnection;
+      say("agent tcp " + socket->peer + " refused: already " +
+          std::to_string(config_.maxConnections) + " connections");
+      continue;
+    }
+    peers_.push_back({makeTcpConnection(socket->fd, socket->peer,
+                                        static_cast<std::size_t>(params_.maxMessageBytes)),
+                      addAgent(state_),
+                      {},
+                      {},
+                      0,
+                      true});
+    say("agent connected: tcp " + socket->peer);
   }
 }
 
@@ -116,7 +85,7 @@ void MatchServer::pollPeers() {
       if (peer.conn->oversized()) ++state_.warnings.oversizedMessage;
       drop(peer, why.empty() ? "connection closed" : why);
     } else if (peer.inbox.size() > config_.maxQueuedMessages) {
-      ++state_.warnings.malformedMessage;
+      ++state_.warnings.flood;
       drop(peer,
            "flood: more than " + std::to_string(config_.maxQueuedMessages) + " messages queued");
     }
@@ -141,7 +110,7 @@ void MatchServer::waitForSync() {
     if (now >= deadline) break;
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
     std::vector<pollfd> fds;
-    if (listenFd_ >= 0) fds.push_back({listenFd_, POLLIN, 0});
+    if (listener_.listening()) fds.push_back({listener_.fd(), POLLIN, 0});
     for (const auto& peer : peers_) {
       if (peer.alive && peer.conn->socket() >= 0) fds.push_back({peer.conn->socket(), POLLIN, 0});
     }
@@ -161,32 +130,52 @@ void MatchServer::waitForSync() {
 }
 
 void MatchServer::parseArrived(Peer& peer) {
+  // Counted before parsing, so a burst of thousands of small messages costs no parse work.
+  if (peer.raw.size() + peer.inbox.size() > config_.maxQueuedMessages) {
+    ++state_.warnings.flood;
+    peer.raw.clear();
+    drop(peer,
+         "flood: more than " + std::to_string(config_.maxQueuedMessages) + " messages queued");
+    return;
+  }
   while (peer.alive && !peer.raw.empty()) {
     std::string message = std::move(peer.raw.front());
     peer.raw.pop_front();
-    if (message.size() > static_cast<std::size_t>(params_.maxMessageBytes)) {
-      ++state_.warnings.oversizedMessage;
-      drop(peer, "message of " + std::to_string(message.size()) + " bytes exceeds " +
-                     std::to_string(params_.maxMessageBytes));
-      return;
-    }
-    const std::string source = peer.conn->describe() + " message";
-    auto parsed = protocol::parseEffectors(message, source);
-    if (!parsed) {
-      if (protocol::parseSExpr(message).ok()) {  // well-formed, but not our effectors
-        if (state_.warnings.unknownEffector++ == 0) say(parsed.error().message);
-        continue;
-      }
-      ++state_.warnings.malformedMessage;
-      drop(peer, parsed.error().message);
-      return;
-    }
-    Parsed p{std::move(parsed.value()), false};
-    p.syn = std::any_of(p.effectors.begin(), p.effectors.end(), [](const protocol::Effector& e) {
-      return std::holds_alternative<protocol::SynCommand>(e);
-    });
-    peer.inbox.push_back(std::move(p));
+    if (!parseOne(peer, message)) return;
   }
+}
+
+// False when the agent was dropped for this message.
+bool MatchServer::parseOne(Peer& peer, const std::string& message) {
+  if (message.size() > static_cast<std::size_t>(params_.maxMessageBytes)) {
+    ++state_.warnings.oversizedMessage;
+    drop(peer, "message of " + std::to_string(message.size()) + " bytes exceeds " +
+                   std::to_string(params_.maxMessageBytes));
+    return false;
+  }
+  const std::string source = peer.conn->describe() + " message";
+  // Syntax and nesting first, with the server's depth limit (no tree is built).
+  protocol::SExprReader reader(message, config_.maxNestingDepth);
+  protocol::SExprReader::Token t;
+  do {
+    t = reader.next();
+  } while (t != protocol::SExprReader::Token::End && t != protocol::SExprReader::Token::Error);
+  if (t == protocol::SExprReader::Token::Error) {
+    ++state_.warnings.malformedMessage;
+    drop(peer, reader.error(source).message);
+    return false;
+  }
+  auto parsed = protocol::parseEffectors(message, source);
+  if (!parsed) {  // well-formed, but not our effectors: ignored and counted
+    if (state_.warnings.unknownEffector++ == 0) say(parsed.error().message);
+    return true;
+  }
+  Parsed p{std::move(parsed.value()), false};
+  p.syn = std::any_of(p.effectors.begin(), p.effectors.end(), [](const protocol::Effector& e) {
+    return std::holds_alternative<protocol::SynCommand>(e);
+  });
+  peer.inbox.push_back(std::move(p));
+  return true;
 }
 
 void MatchServer::takeMessages(Peer& peer, AgentCommand& out) {

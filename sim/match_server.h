@@ -3,8 +3,9 @@
 // agents in-process (connectInProcess) and over TCP (listen, default 127.0.0.1:3100, 4-byte
 // framing), and runs one cycle per runCycle(): collect effectors (in sync mode wait until every
 // connected agent sent (syn), or the timeout), step(), send each agent its perceptor message.
-// Bad input is counted in SimState::warnings and logged once per agent; a malformed or
-// oversized message, a flood or repeated sync timeouts disconnect that agent, never the match.
+// Bad input is counted in SimState::warnings and logged once per agent; a malformed, oversized
+// or too deeply nested message, a flood or repeated sync timeouts disconnect that agent, never
+// the match (limits: MatchServerConfig and SimParams::maxMessageBytes; docs/simulation.md).
 
 #include <chrono>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include "protocol/agent_port.h"
 #include "sim/agent_connection.h"
 #include "sim/sim_state.h"
+#include "sim/tcp_listener.h"
 
 namespace scorpius::sim {
 
@@ -25,6 +27,11 @@ struct MatchServerConfig {
   std::chrono::milliseconds syncTimeout{1000};  // per cycle, wall clock (gateway only)
   int maxMissedSyncs = 3;                       // consecutive timeouts before an agent is dropped
   std::size_t maxQueuedMessages = 64;           // more unprocessed messages than this is a flood
+  // Designed: the deepest effector, (init (unum n)(teamname X)), nests 2 levels, so 8 leaves
+  // room while a "((((((((..." bomb is refused by the reader before any tree is built.
+  std::size_t maxNestingDepth = 8;
+  // 22 players and a few spare (trainers, reconnects); later connections are refused at once.
+  std::size_t maxConnections = 32;
   std::function<void(const std::string&)> log;  // one line per event; default: stderr
 };
 
@@ -39,7 +46,7 @@ class MatchServer {
   std::unique_ptr<protocol::AgentPort> connectInProcess();
   // Starts accepting TCP agents. Port 0 picks a free port (see tcpPort()).
   Status listen(const std::string& host = "127.0.0.1", std::uint16_t port = 3100);
-  [[nodiscard]] std::uint16_t tcpPort() const { return tcpPort_; }
+  [[nodiscard]] std::uint16_t tcpPort() const { return listener_.port(); }
 
   // One cycle. The events of the step are returned (percepts already delivered).
   StepEvents runCycle();
@@ -70,6 +77,7 @@ class MatchServer {
   void waitForSync();
   std::vector<AgentCommand> takeCommands();
   void parseArrived(Peer& peer);
+  bool parseOne(Peer& peer, const std::string& message);
   void takeMessages(Peer& peer, AgentCommand& out);
   void drop(Peer& peer, const std::string& why);
   void deliver(const StepEvents& events);
@@ -80,8 +88,7 @@ class MatchServer {
   MatchServerConfig config_;
   std::shared_ptr<Doorbell> doorbell_;
   std::vector<Peer> peers_;
-  int listenFd_ = -1;
-  std::uint16_t tcpPort_ = 0;
+  TcpListener listener_;
   int nextInProcessId_ = 1;
   std::string scratch_;
 };

@@ -2,10 +2,6 @@
 
 #include "sim/monitor_gateway.h"
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -16,6 +12,7 @@
 #include "protocol/framing.h"
 #include "protocol/monitor_encoder.h"
 #include "sim/monitor_view.h"
+#include "sim/tcp_listener.h"
 #include "sim/trainer_commands.h"
 
 namespace scorpius::sim {
@@ -36,8 +33,7 @@ struct Client {
 
 struct MonitorGateway::Impl {
   MonitorGatewayConfig config;
-  int listenFd = -1;
-  std::uint16_t port = 0;
+  TcpListener listener;
   std::vector<std::unique_ptr<Client>> clients;
 
   void say(const std::string& line) const {
@@ -56,19 +52,10 @@ struct MonitorGateway::Impl {
   }
 
   void accept() {
-    for (;;) {
-      sockaddr_in peer{};
-      socklen_t len = sizeof peer;
-      const int fd = ::accept(listenFd, reinterpret_cast<sockaddr*>(&peer), &len);
-      if (fd < 0) return;
-      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-      const int one = 1;
-      ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-      char ip[INET_ADDRSTRLEN] = {};
-      ::inet_ntop(AF_INET, &peer.sin_addr, ip, sizeof ip);
-      const std::string name = std::string(ip) + ":" + std::to_string(ntohs(peer.sin_port));
+    while (auto socket = listener.accept()) {
+      const std::string& name = socket->peer;
       clients.push_back(std::unique_ptr<Client>(
-          new Client{fd,
+          new Client{socket->fd,
                      name,
                      protocol::FrameAssembler(config.maxCommandBytes, "monitor " + name),
                      protocol::MonitorEncoder(),
@@ -130,41 +117,20 @@ MonitorGateway::~MonitorGateway() {
   for (auto& c : impl_->clients) {
     if (c->alive) ::close(c->fd);
   }
-  if (impl_->listenFd >= 0) ::close(impl_->listenFd);
 }
 
 Status MonitorGateway::listen(const std::string& host, std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return Error{"monitor gateway: socket() failed"};
-  const int one = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(port);
-  if (::inet_pton(AF_INET, host.c_str(), &addr.sin_addr) != 1) {
-    ::close(fd);
-    return Error{"monitor gateway: " + host + ": not an IPv4 address"};
-  }
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 8) != 0) {
-    ::close(fd);
-    return Error{"monitor gateway: " + host + ":" + std::to_string(port) + ": cannot listen"};
-  }
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  impl_->port = ntohs(addr.sin_port);
-  impl_->listenFd = fd;
-  return Ok{};
+  return impl_->listener.listen(host, port, "monitor gateway");
 }
 
 std::uint16_t MonitorGateway::port() const {
-  return impl_->port;
+  return impl_->listener.port();
 }
 
 void MonitorGateway::update(const SimParams& params, SimState& state,
                             std::vector<SimEvent>& events) {
   Impl& m = *impl_;
-  if (m.listenFd >= 0) m.accept();
+  m.accept();
   for (auto& c : m.clients) {
     if (c->alive) m.readCommands(params, state, *c, events);
   }

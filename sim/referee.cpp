@@ -91,6 +91,16 @@ void checkBallLeft(const SimParams& p, SimState& s, std::vector<SimEvent>& event
   const bool beyondGoalLine = std::abs(b.x()) > hl + r;
   if (beyondGoalLine && std::abs(b.y()) < p.field.goalWidth_m / 2 && b.z() < p.field.goalHeight_m) {
     const Side scorer = b.x() > 0 ? Side::Left : Side::Right;
+    const auto& kicker = s.referee.indirectKicker;
+    if (kicker && s.agents[*kicker].id.side == scorer) {
+      // Straight from a kick-off or free kick (PunishIndirectKickGoal): a goal kick instead.
+      const PlayMode restart =
+          scorer == Side::Left ? PlayMode::GoalKickRight : PlayMode::GoalKickLeft;
+      events.push_back({EventKind::IndirectGoal, s.cycle, restart, scorer, *kicker});
+      placeBall(p, s, restartSpot(p, restart, b));
+      setPlayMode(p, s, restart, events);
+      return;
+    }
     (scorer == Side::Left ? s.referee.scoreLeft : s.referee.scoreRight) += 1;
     events.push_back({EventKind::Goal, s.cycle, s.referee.playMode, scorer, 0});
     setPlayMode(p, s, scorer == Side::Left ? PlayMode::GoalLeft : PlayMode::GoalRight, events);
@@ -129,8 +139,9 @@ void checkStuckBall(const SimParams& p, SimState& s) {
   r.stuckSince = -1;
 }
 
-void updateTouches(SimState& s, std::span<const AgentSlot> touched,
-                   const std::vector<SimEvent>& events, std::vector<SimEvent>& out) {
+// Every slot that touched the ball in this step: contacts, kicks and catches (ascending).
+std::vector<AgentSlot> touchersOf(const SimState& s, std::span<const AgentSlot> touched,
+                                  const std::vector<SimEvent>& events) {
   std::vector<AgentSlot> all(touched.begin(), touched.end());
   for (const auto& e : events) {
     if ((e.kind == EventKind::Kick || e.kind == EventKind::Catch) && e.cycle == s.cycle) {
@@ -139,6 +150,10 @@ void updateTouches(SimState& s, std::span<const AgentSlot> touched,
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+void updateTouches(SimState& s, const std::vector<AgentSlot>& all, std::vector<SimEvent>& out) {
   for (AgentSlot slot : all) {
     if (s.referee.lastTouch == slot) continue;
     s.referee.lastTouch = slot;
@@ -147,12 +162,63 @@ void updateTouches(SimState& s, std::span<const AgentSlot> touched,
   }
 }
 
+bool isIndirect(PlayMode m) {
+  return m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight || m == PlayMode::FreeKickLeft ||
+         m == PlayMode::FreeKickRight;
+}
+
+// The restart `m` was just taken: remember its kicker for the indirect rules.
+void noteIndirectKicker(const SimParams& p, SimState& s, PlayMode m,
+                        const std::vector<AgentSlot>& all) {
+  if (!p.rules.indirectRestartRules || !isIndirect(m)) return;
+  for (AgentSlot slot : all) {
+    if (s.agents[slot].id.side != takerOf(m)) continue;
+    s.referee.indirectKicker = slot;
+    s.referee.kickerLeftBall = false;
+    return;
+  }
+}
+
+// Double touch (simspark-protocols.md 6.2): the taker of a kick-off or free kick touching the
+// ball again before any other player gives the other side a free kick where the ball is. "Again"
+// means after the ball was clear of the kicker, so resting contact does not count twice.
+void checkDoubleTouch(const SimParams& p, SimState& s, const std::vector<AgentSlot>& all,
+                      std::vector<SimEvent>& events) {
+  auto& r = s.referee;
+  if (!r.indirectKicker) return;
+  const AgentSlot k = *r.indirectKicker;
+  const bool kickerTouched = std::binary_search(all.begin(), all.end(), k);
+  if (all.size() > (kickerTouched ? 1u : 0u)) {  // someone else touched it: the rule is over
+    r.indirectKicker.reset();
+    return;
+  }
+  if (!kickerTouched) {
+    const double clear = p.agent.radius_m + p.ball.radius_m + p.rules.doubleTouchClear_m;
+    if ((s.agents[k].pos_m - s.ball.pos_m).norm() > clear) r.kickerLeftBall = true;
+    return;
+  }
+  if (!r.kickerLeftBall) return;
+  const Side offender = s.agents[k].id.side;
+  events.push_back({EventKind::DoubleTouch, s.cycle, r.playMode, offender, k});
+  const double hl = p.field.halfLength(), hw = p.field.halfWidth();
+  placeBall(p, s,
+            {std::clamp(s.ball.pos_m.x(), -hl, hl), std::clamp(s.ball.pos_m.y(), -hw, hw),
+             p.ball.radius_m});
+  // Clear the offenders now: a kicker still pressed into the ball would push it off the spot.
+  clearAround(s, s.ball.pos_m.head<2>(), p.rules.freeKickDistance_m, p.rules.freeKickMoveDist_m,
+              offender);
+  setPlayMode(p, s, offender == Side::Left ? PlayMode::FreeKickRight : PlayMode::FreeKickLeft,
+              events);
+}
+
 bool anyAgent(const SimState& s) {
   return std::any_of(s.agents.begin(), s.agents.end(),
                      [](const AgentBody& a) { return a.connected && a.id.unum != 0; });
 }
 
-void updateMode(const SimParams& p, SimState& s, bool touchedNow, std::vector<SimEvent>& events) {
+void updateMode(const SimParams& p, SimState& s, const std::vector<AgentSlot>& all,
+                std::vector<SimEvent>& events) {
+  const bool touchedNow = !all.empty();
   auto& r = s.referee;
   const Eigen::Vector3d centre(0, 0, p.ball.radius_m);
   const PlayMode m = r.playMode;
@@ -171,6 +237,7 @@ void updateMode(const SimParams& p, SimState& s, bool touchedNow, std::vector<Si
                 p.rules.freeKickMoveDist_m, opposite(takerOf(m)));
     if (touchedNow || secondsInMode(p, s) >= p.rules.dropBall_s) {
       setPlayMode(p, s, PlayMode::PlayOn, events);
+      noteIndirectKicker(p, s, m, all);
     }
   } else if (isRestart(m)) {
     const Eigen::Vector3d spot = s.ball.pos_m;
@@ -180,6 +247,7 @@ void updateMode(const SimParams& p, SimState& s, bool touchedNow, std::vector<Si
     const bool taken = touchedNow && !paused && r.lastTouchSide == takerOf(m);
     if (taken || secondsInMode(p, s) >= p.rules.dropBall_s) {
       setPlayMode(p, s, PlayMode::PlayOn, events);
+      if (taken) noteIndirectKicker(p, s, m, all);
     }
   } else if (m == PlayMode::GoalLeft || m == PlayMode::GoalRight) {
     if (secondsInMode(p, s) >= p.rules.goalPause_s) {
@@ -191,6 +259,7 @@ void updateMode(const SimParams& p, SimState& s, bool touchedNow, std::vector<Si
     }
   } else if (m == PlayMode::PlayOn) {
     checkBallLeft(p, s, events);
+    if (r.playMode == PlayMode::PlayOn) checkDoubleTouch(p, s, all, events);
     if (r.playMode == PlayMode::PlayOn) checkStuckBall(p, s);
   }
 }
@@ -220,6 +289,7 @@ void setPlayMode(const SimParams&, SimState& s, PlayMode mode, std::vector<SimEv
   }
   s.referee.playMode = mode;
   s.referee.modeStartCycle = s.cycle;
+  s.referee.indirectKicker.reset();  // set again by the referee when a restart is taken
   events.push_back({EventKind::PlayModeChange, s.cycle, mode, takerOf(mode), 0});
 }
 
@@ -260,16 +330,11 @@ Eigen::Vector3d restartSpot(const SimParams& p, PlayMode restart, const Eigen::V
 
 void updateReferee(const SimParams& params, SimState& state, std::span<const AgentSlot> touched,
                    std::vector<SimEvent>& events) {
-  const std::size_t before = events.size();
-  std::vector<SimEvent> touches;
-  updateTouches(state, touched, events, touches);
-  const bool touchedNow = !touched.empty() || !touches.empty() ||
-                          std::any_of(events.begin(), events.begin() + static_cast<long>(before),
-                                      [](const SimEvent& e) { return e.kind == EventKind::Kick; });
-  events.insert(events.end(), touches.begin(), touches.end());
+  const std::vector<AgentSlot> all = touchersOf(state, touched, events);
+  updateTouches(state, all, events);
   const PlayMode m = state.referee.playMode;
   if (m != PlayMode::BeforeKickOff && m != PlayMode::GameOver) ++state.referee.gameCycles;
-  updateMode(params, state, touchedNow, events);
+  updateMode(params, state, all, events);
   updateHalves(params, state, events);
 }
 

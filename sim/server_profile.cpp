@@ -132,6 +132,15 @@ void readRest(ProfileReader& r, const json& root, ServerProfile& p) {
   r.get(f, "referee.", "autoKickOff", p.referee.autoKickOff);
   r.get(f, "referee.", "kickOffWait_s", p.referee.kickOffWait_s);
   r.checkKeys(f, "referee.");
+  const json& b = section(root, "body");
+  r.get(b, "body.", "radius_m", p.body.radius_m);
+  r.get(b, "body.", "mass_kg", p.body.mass_kg);
+  r.get(b, "body.", "linearDrag_Nspm", p.body.linearDrag_Nspm);
+  r.get(b, "body.", "angularDrag_Nmsprad", p.body.angularDrag_Nmsprad);
+  r.get(b, "body.", "materialLeft", p.body.materialLeft);
+  r.get(b, "body.", "materialRight", p.body.materialRight);
+  r.get(b, "body.", "scene", p.body.scene);
+  r.checkKeys(b, "body.");
 }
 
 }  // namespace
@@ -152,8 +161,8 @@ Result<ServerProfile> parseServerProfile(std::string_view text, std::string_view
   readVision(r, section(root, "vision"), p.vision);
   r.checkKeys(root, "");
   for (auto it = root.begin(); it != root.end() && !r.error(); ++it) {
-    static const std::set<std::string> kSections = {"kick",   "drive", "catch",  "pantilt",
-                                                    "vision", "hear",  "referee"};
+    static const std::set<std::string> kSections = {"kick",   "drive", "catch",   "pantilt",
+                                                    "vision", "hear",  "referee", "body"};
     if (it->is_object() && !kSections.count(it.key())) r.fail(it.key(), "unknown section");
   }
   if (r.error()) return *r.error();

@@ -68,6 +68,15 @@ struct RefereeProfile {
   double kickOffWait_s = 2;  // BeforeKickOff -> KickOff after this much server time
 };
 
+struct BodyProfile {            // the sphere body of assets/scenes/sphere-agent.rsg (section 5.3)
+  double radius_m = 0.22;       // SphereCollider and Sphere radius (SPADES AgentRadius)
+  double mass_kg = 75;          // setSphereTotal (SPADES AgentMass)
+  double linearDrag_Nspm = 12;  // DragController of the custom body
+  double angularDrag_Nmsprad = 12;
+  std::string materialLeft = "matLeft", materialRight = "matRight";  // team materials (3.7)
+  std::string scene = "scenes/sphere-agent.rsg";  // relative to assets/; (scene /abs/path)
+};
+
 struct ServerProfile {
   std::string name = "embedded";
   std::string description;
@@ -80,6 +89,7 @@ struct ServerProfile {
   int agentStateIntervalCycles = 10;  // AgentState every 10 cycles (fixtures README 4.3)
   HearProfile hear;
   RefereeProfile referee;
+  BodyProfile body;
   // Informational for agents: the server freezes resting bodies with ODE auto-disable
   // (section 5.5.2). The embedded server never does, whatever this says.
   bool freezesRestingBodies = false;

@@ -55,6 +55,9 @@ struct RuleParams {  // naosoccersim.rb (simspark-protocols.md section 6.4)
   double stuckBall_s = 5.0;
   double stuckBallMove_m = 0.5;
   double stuckClear_m = 1.0;
+  // Kick-off and free-kick double touch and no direct goal from them (section 6.2).
+  bool indirectRestartRules = true;
+  double doubleTouchClear_m = 0.05;  // designed: the ball must get this far from the kicker
 };
 
 struct SimParams {

@@ -74,12 +74,16 @@ struct RefereeState {
   Side lastTouchSide = Side::Unknown;
   Cycle stuckSince = -1;  // first cycle the ball was pinned by both teams; -1 when free
   Eigen::Vector2d stuckAnchor_m = Eigen::Vector2d::Zero();  // ball position at stuckSince
+  // Who took the last indirect restart (kick-off, free kick) while no one else has touched the
+  // ball since; kickerLeftBall once a step passed without the kicker touching it.
+  std::optional<AgentSlot> indirectKicker;
+  bool kickerLeftBall = false;
 };
 
 struct WarningCounts {  // untrusted input, counted per kind (style-by-example 7.5)
   std::uint64_t malformedMessage = 0, unknownEffector = 0, oversizedMessage = 0;
   std::uint64_t badSay = 0, badBeam = 0, refusedInit = 0, commandWithoutBody = 0;
-  std::uint64_t syncTimeout = 0;
+  std::uint64_t syncTimeout = 0, flood = 0, refusedConnection = 0;
 };
 
 class PhysicsWorld;  // sim/physics_world.h

@@ -28,6 +28,7 @@ void removeAgent(SimState& state, AgentSlot slot) {
   a.connected = false;
   a.hasBody = false;
   if (state.referee.lastTouch == slot) state.referee.lastTouch.reset();
+  if (state.referee.indirectKicker == slot) state.referee.indirectKicker.reset();
 }
 
 double serverTime_s(const SimParams& p, const SimState& s) {
@@ -91,6 +92,8 @@ std::uint64_t stateHash(const SimState& s) {
   h.value(r.scoreLeft);
   h.value(r.scoreRight);
   h.value(r.half);
+  h.value(r.indirectKicker.value_or(~AgentSlot{0}));
+  h.value(r.kickerLeftBall);
   for (std::uint64_t w : s.rng.words()) h.value(w);
   return h.h;
 }

@@ -21,6 +21,8 @@ enum class EventKind : std::uint8_t {
   BallOut,         // the ball left the field; mode = the restart that follows
   AgentJoined,     // init accepted
   AgentRefused,    // init refused (team full, third team, unum taken)
+  DoubleTouch,     // side/agent = the kicker who touched again; a free kick for the other side
+  IndirectGoal,    // ball in the goal straight from an indirect restart: no goal, goal kick
 };
 
 struct SimEvent {

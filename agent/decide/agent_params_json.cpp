@@ -83,7 +83,9 @@ void addDecisions(std::vector<Entry>& t, AgentParams& a) {
   t.push_back({"shoot", "postMargin_m", &s.postMargin_m, "targets kept inside the posts"});
   t.push_back({"shoot", "minDt_s", &s.minDt_s, "accept a target when dt exceeds this"});
   t.push_back({"shoot", "behindDistance_m", &s.behindDistance_m, "stand this far behind"});
-  t.push_back({"shoot", "alignTolerance_deg", &s.alignTolerance_rad, "kick when aligned this"});
+  t.push_back({"shoot", "alignTolerance_deg", &s.alignTolerance_rad,
+               "least kick bearing tolerance; each order widens it to its room (shot: to the "
+               "posts, pass: its allowed error)"});
   t.push_back({"shoot", "shotArrivalSpeed_mps", &s.shotArrivalSpeed_mps,
                "least ball speed at the goal line"});
   addPassType(t, "pass.secure", a.pass.secure);

@@ -1,5 +1,9 @@
 #include "agent/fuzzy/strategy_engine.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
 namespace scorpius::agent {
 
 EngineSpec StrategyEngine::spec() {
@@ -8,8 +12,48 @@ EngineSpec StrategyEngine::spec() {
 }
 
 StrategyEngine::StrategyEngine(FuzzyEngine engine, std::shared_ptr<const LookupSurface> surface,
-                               const StrategyParams& params)
-    : engine_(std::move(engine)), surface_(std::move(surface)), params_(params) {}
+                               const StrategyParams& params, std::vector<RuleConclusion> rules)
+    : engine_(std::move(engine)),
+      surface_(std::move(surface)),
+      params_(params),
+      rules_(std::move(rules)) {}
+
+Result<std::vector<StrategyEngine::RuleConclusion>> StrategyEngine::ruleConclusions(
+    FuzzyEngine& engine) {
+  FuzzyTrace trace;
+  const std::array<double, 1> in{0.0};
+  std::array<double, 1> out{};
+  engine.infer(in, out, trace);  // only for the rule texts
+  std::vector<RuleConclusion> rules;
+  std::array<int, 4> concluding{};
+  for (const FuzzyRuleTrace& r : trace.rules) {
+    const auto then = r.text.rfind(" is ");
+    const std::string term = then == std::string::npos ? "" : r.text.substr(then + 4);
+    const auto it = std::find(kStrategyNames.begin(), kStrategyNames.end(), term);
+    if (it == kStrategyNames.end()) {
+      return Error{"strategy rule '" + r.text + "': expected 'then Strategy is <term>'"};
+    }
+    const auto k = static_cast<std::size_t>(it - kStrategyNames.begin());
+    if (++concluding[k] > 1) {
+      return Error{"strategy rule '" + r.text + "': a second rule concluding " + term +
+                   " (firedRules needs one rule per term)"};
+    }
+    rules.push_back({r.text, k});
+  }
+  return rules;
+}
+
+std::vector<std::string> StrategyEngine::firedRules(const StrategyDecision& d) const {
+  std::vector<std::string> fired;
+  for (const RuleConclusion& r : rules_) {
+    const double degree = d.memberships[r.term];
+    if (!(degree > 0.0)) continue;
+    char buf[16];
+    std::snprintf(buf, sizeof buf, " @%.2f", degree);
+    fired.push_back(r.text + buf);
+  }
+  return fired;
+}
 
 Result<StrategyEngine> StrategyEngine::load(const std::string& fllPath,
                                             const StrategyParams& params) {
@@ -17,11 +61,14 @@ Result<StrategyEngine> StrategyEngine::load(const std::string& fllPath,
   if (!engine) return engine.error();
   const std::array<std::size_t, 1> grid{601};
   auto surface = std::make_shared<const LookupSurface>(LookupSurface::sample(*engine, grid));
-  return StrategyEngine(std::move(engine).value(), std::move(surface), params);
+  auto rules = ruleConclusions(*engine);
+  if (!rules) return Error{fllPath + ": " + rules.error().message};
+  return StrategyEngine(std::move(engine).value(), std::move(surface), params,
+                        std::move(rules).value());
 }
 
 StrategyEngine StrategyEngine::clone() const {
-  return StrategyEngine(engine_.clone(), surface_, params_);
+  return StrategyEngine(engine_.clone(), surface_, params_, rules_);
 }
 
 double StrategyEngine::shiftedBallX(double ballX_m, BallOwnership owner) const {

@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "agent/fuzzy/fuzzy_engine.h"
 #include "agent/fuzzy/lookup_surface.h"
@@ -39,17 +40,28 @@ class StrategyEngine {
   StrategyDecision infer(double ballX_m, BallOwnership owner, FuzzyTrace* trace = nullptr);
   [[nodiscard]] StrategyDecision lookup(double ballX_m, BallOwnership owner) const;
   [[nodiscard]] double shiftedBallX(double ballX_m, BallOwnership owner) const;
+  // The rules of strategy.fll that fired for a decision, as "<rule text> @<degree>", from the
+  // decision's memberships: each of the paper's four rules is the only one concluding its
+  // strategy term, so that term's activation is the rule's firing degree (checked at load).
+  // Costs no inference, so lookup() callers can trace rules every cycle.
+  [[nodiscard]] std::vector<std::string> firedRules(const StrategyDecision& d) const;
 
   [[nodiscard]] FuzzyEngine& engine() { return engine_; }
   [[nodiscard]] const LookupSurface& surface() const { return *surface_; }
   [[nodiscard]] const StrategyParams& params() const { return params_; }
 
  private:
+  struct RuleConclusion {
+    std::string text;
+    std::size_t term = 0;  // the Strategy term the rule concludes
+  };
   StrategyEngine(FuzzyEngine engine, std::shared_ptr<const LookupSurface> surface,
-                 const StrategyParams& params);
+                 const StrategyParams& params, std::vector<RuleConclusion> rules);
+  static Result<std::vector<RuleConclusion>> ruleConclusions(FuzzyEngine& engine);
   FuzzyEngine engine_;
   std::shared_ptr<const LookupSurface> surface_;
   StrategyParams params_;
+  std::vector<RuleConclusion> rules_;
 };
 
 }  // namespace scorpius::agent

@@ -28,6 +28,7 @@ std::string_view playActionName(PlayAction a) {
 }
 
 Verdict checkShoot(const SelectionInputs& in) {
+  if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};
   const ShootTrace& s = in.phase1.shoot;
   if (s.ok && s.chosen >= 0 && s.chosen < static_cast<int>(s.targets.size())) {
     const auto& t = s.targets[static_cast<std::size_t>(s.chosen)];
@@ -48,6 +49,7 @@ Verdict checkPass(const SelectionInputs& in) {
 
 Verdict checkDribble(const SelectionInputs& in) {
   if (!in.dribbleEnabled) return {false, "dribble switched off"};
+  if (in.indirectRestart) return {false, "indirect restart: the taker may not touch twice"};
   const DribbleTrace& d = in.phase1.dribble;
   if (d.ok) return {true, fmt("cone clear for %.1f m", d.secureDistance_m)};
   return {false, std::string(refusalName(d.refusal))};

@@ -30,6 +30,8 @@ struct SelectionInputs {
   bool nearestToBall = false;  // our team's nearest player to the controllable ball point
   bool dribbleEnabled = true;  // ablation switches (TeamConfig)
   bool markingEnabled = true;
+  bool indirectRestart = false;  // our kick-off or free kick: pass (or clear), never shoot
+                                 // or dribble (no direct goal, no second touch)
 };
 
 struct Verdict {

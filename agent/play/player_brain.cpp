@@ -14,6 +14,7 @@
 #include "agent/skills/basic_skills.h"
 #include "agent/skills/find_ball_skill.h"
 #include "agent/skills/go_to.h"
+#include "agent/skills/intercept.h"
 #include "agent/skills/mark_skill.h"
 #include "agent/skills/say_skill.h"
 #include "agent/strategy/ball_ownership.h"
@@ -25,8 +26,10 @@
 namespace scorpius::agent {
 namespace {
 
-constexpr double kMinPassLever_m = 0.5;  // receivers nearer than this: the error is an angle of
-                                         // at most atan(err / 0.5)
+constexpr double kIndirectGrace_s = 0.5;  // a kick this soon after an indirect restart is its
+                                          // taker's
+constexpr double kMinPassLever_m = 0.5;   // receivers nearer than this: the error is an angle of
+                                          // at most atan(err / 0.5)
 
 double freeDistance(const WorldModel& wm, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -77,6 +80,7 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
     s.strategyValue = d.value;
     st.membership = d.memberships;
     st.chosen = static_cast<int>(d.strategy);
+    st.firedRules = assets_.strategy.firedRules(d);
     const ShiftedArea area =
         strategicArea(assets_.formation, wm.self.unum, d.value, ball.pos_m, wm.field);
     s.area = area.area;
@@ -149,6 +153,11 @@ void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) 
         wm.playMode == PlayMode::GoalKickLeft || wm.playMode == PlayMode::GoalKickRight;
     playField(wm, s, play != SetPlay::TheirRestart && !goalKick, a, trace);
   }
+  // The first touch already ends the restart mode, so a kick soon after it still counts.
+  if (isIndirectRestart(wm.playMode)) indirectMode_s_ = wm.serverTime_s;
+  if (a.kick && wm.serverTime_s - indirectMode_s_ < kIndirectGrace_s) {
+    indirectKick_s_ = wm.serverTime_s;
+  }
   if (switches_.say) {
     const int marking = trace.action == "Mark" ? trace.mark.opponent.unum : 0;
     if (auto msg = chooseSay(wm, marking, assets_.params)) {
@@ -161,10 +170,16 @@ void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) 
 void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
                             DecisionTrace& trace) {
   const AgentParams& p = assets_.params;
-  const bool nearest = mayPlayBall && s.nearest;
+  // After our taker's kick of an indirect restart he leaves the ball to the others for a
+  // while: a second touch before anyone else's is a free kick for them.
+  const bool tookRestart = wm.serverTime_s - indirectKick_s_ < params_.indirectHold_s;
+  const bool nearest = mayPlayBall && s.nearest && !tookRestart;
   const bool hasBall = nearest && wm.ballFromMe().head<2>().norm() <= params_.withBallDistance_m;
   if (hasBall && carryingOn(wm)) {
     writePhase1Trace(trace, wm, Phase1Result{}, p);
+    // The pass being carried out stays in the trace, so the kick that ends it is a pass
+    // (match statistics and overlays read the chosen candidate).
+    if (committed_ == PlayAction::Pass) trace.pass = committedPass_;
     ++committedCycles_;
     trace.action = std::string(playActionName(committed_));
     trace.reason = "carrying on for " + std::to_string(committedCycles_) + " cycles";
@@ -182,7 +197,13 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
     r.mark = findOpponentToMark(wm, inputs.markArea, inputs.markMode, p);
   }
   writePhase1Trace(trace, wm, r, p);
-  const SelectionInputs in{wm, r, hasBall, nearest, switches_.dribble, switches_.marking};
+  const SelectionInputs in{wm,
+                           r,
+                           hasBall,
+                           nearest,
+                           switches_.dribble,
+                           switches_.marking,
+                           isIndirectRestart(wm.playMode)};
   const Selection sel = selectAction(in, trace.checks);
   trace.action = std::string(playActionName(sel.action));
   trace.reason = sel.reason;
@@ -192,7 +213,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   }
   kicking_ = false;
   if (sel.action == PlayAction::Intercept) {
-    goTo(wm, s.controllable_m, "Intercept", a, trace);
+    goTo(wm, interceptBall(wm, p, s.controllable_m).point_m, "Intercept", a, trace);
   } else if (sel.action == PlayAction::Mark && markOpponent(wm, r.mark, p, a, trace.skills)) {
     return;
   } else {
@@ -225,7 +246,7 @@ void PlayerBrain::kickWith(const WorldModel& wm, PlayAction action, const Phase1
                            Action& a, DecisionTrace& trace) {
   const AgentParams& p = assets_.params;
   std::optional<KickToOrder> order;
-  if (action == PlayAction::Shoot) order = shootOrder(r.shoot, p);
+  if (action == PlayAction::Shoot) order = shootOrder(wm, r.shoot, p);
   if (action == PlayAction::Pass) order = passOrder(r.pass);
   if (action == PlayAction::Dribble) order = dribbleOrder(wm, dribbleDirection(wm), p);
   if (!order) order = clearOrder(wm, p);
@@ -233,6 +254,7 @@ void PlayerBrain::kickWith(const WorldModel& wm, PlayAction action, const Phase1
   kick_.run(wm, *order, p, a, trace.skills);
   kicking_ = true;
   committed_ = action;
+  if (action == PlayAction::Pass) committedPass_ = trace.pass;
   order_ = *order;
   committedBall_m = wm.ballPos();
   committedCycles_ = 0;

@@ -37,6 +37,9 @@ struct BrainParams {
   // verdicts flip from cycle to cycle and a changing target would never be lined up.
   int commitCycles = 150;
   double commitBallShift_m = 0.5;
+  // The taker of an indirect restart keeps off the ball this long after his kick (a pass
+  // reaches its receiver well within it).
+  double indirectHold_s = 2.0;
 };
 
 class PlayerBrain {
@@ -76,8 +79,11 @@ class PlayerBrain {
   // The kick being carried out: its action, order, ball position when chosen, cycles since.
   PlayAction committed_ = PlayAction::Clear;
   KickToOrder order_;
+  PassTrace committedPass_;  // field frame, as written in the cycle the pass was chosen
   Eigen::Vector2d committedBall_m = Eigen::Vector2d::Zero();
   int committedCycles_ = 0;
+  double indirectKick_s_ = -1e9;  // server time of our last kick in an indirect restart
+  double indirectMode_s_ = -1e9;  // server time we last saw an indirect restart mode
   [[nodiscard]] bool carryingOn(const WorldModel& wm) const;
 };
 

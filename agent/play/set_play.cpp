@@ -48,6 +48,11 @@ SetPlay setPlayOf(PlayMode mode, Side ours) {
   }
 }
 
+bool isIndirectRestart(PlayMode mode) {
+  return mode == PlayMode::KickOffLeft || mode == PlayMode::KickOffRight ||
+         mode == PlayMode::FreeKickLeft || mode == PlayMode::FreeKickRight;
+}
+
 Eigen::Vector2d kickOffPosition(const Eigen::Vector2d& home_m, const FieldGeometry& field,
                                 double margin_m) {
   const double maxX = -(field.centreCircleRadius_m + margin_m);

@@ -24,6 +24,10 @@ enum class SetPlay : std::uint8_t {
 
 [[nodiscard]] SetPlay setPlayOf(PlayMode mode, Side ours);
 
+// Kick-offs and free kicks are indirect (simspark-protocols.md 6.2): no goal straight from the
+// taker's kick, and the taker may not touch the ball again before another player has.
+[[nodiscard]] bool isIndirectRestart(PlayMode mode);
+
 // The kick-off position for a home position (own-side frame): inside our half, out of the
 // centre circle, at least `margin_m` from the lines (the server refuses a beam off the field).
 [[nodiscard]] Eigen::Vector2d kickOffPosition(const Eigen::Vector2d& home_m,

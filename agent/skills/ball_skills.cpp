@@ -8,6 +8,13 @@ namespace scorpius::agent {
 namespace {
 
 constexpr double kOrderDistance_m = 5.0;  // a direction-only order aims at a point this far
+// Kick bearing tolerances. A shot or pass may use this share of its room (the rest is for the
+// kick's own direction noise, sigma 0.02 rad); a dribble or a clearance only needs a rough
+// direction, and a wider window kicks sooner.
+constexpr double kRoomShare = 0.6;
+constexpr double kBallRadius_m = 0.042;
+constexpr double kDribbleTolerance_rad = 8.0 * std::numbers::pi / 180.0;
+constexpr double kClearTolerance_rad = 12.0 * std::numbers::pi / 180.0;
 
 Eigen::Vector2d pointAhead(const Eigen::Vector2d& from, double dir, double dist) {
   return from + dist * Eigen::Vector2d(std::cos(dir), std::sin(dir));
@@ -15,21 +22,27 @@ Eigen::Vector2d pointAhead(const Eigen::Vector2d& from, double dir, double dist)
 
 }  // namespace
 
-std::optional<KickToOrder> shootOrder(const ShootTrace& shoot, const AgentParams& p) {
+std::optional<KickToOrder> shootOrder(const WorldModel& wm, const ShootTrace& shoot,
+                                      const AgentParams& p) {
   if (!shoot.ok || shoot.chosen < 0) return std::nullopt;
   const auto& t = shoot.targets[static_cast<std::size_t>(shoot.chosen)];
-  return KickToOrder{t.shot.target_m, p.body.maxKickForce, t.shot.elevation_rad};
+  // Room from the target to the nearer post, less the ball's radius.
+  const double room = wm.field.goalWidth_m / 2 - kBallRadius_m - std::abs(t.shot.target_m.y());
+  const double dist = std::max((t.shot.target_m - wm.ballPos()).norm(), 0.5);
+  return KickToOrder{t.shot.target_m, p.body.maxKickForce, t.shot.elevation_rad,
+                     kRoomShare * std::atan2(std::max(room, 0.0), dist)};
 }
 
 std::optional<KickToOrder> passOrder(const PassTrace& pass) {
   if (pass.chosen < 0) return std::nullopt;
   const auto& c = pass.candidates[static_cast<std::size_t>(pass.chosen)];
-  return KickToOrder{c.target_m, c.shot.power, c.shot.elevation_rad};
+  return KickToOrder{c.target_m, c.shot.power, c.shot.elevation_rad,
+                     kRoomShare * c.maxPassError_rad};
 }
 
 KickToOrder dribbleOrder(const WorldModel& wm, double direction_rad, const AgentParams& p) {
   return {pointAhead(wm.ballPos(), direction_rad, kOrderDistance_m), p.dribble.dribbleKickPower,
-          0.0};
+          0.0, kDribbleTolerance_rad};
 }
 
 KickToOrder clearOrder(const WorldModel& wm, const AgentParams& p) {
@@ -52,7 +65,7 @@ KickToOrder clearOrder(const WorldModel& wm, const AgentParams& p) {
     }
   }
   return {pointAhead(wm.ballPos(), bestDir, kOrderDistance_m), p.clear.clearPower,
-          p.clear.clearElevation_rad};
+          p.clear.clearElevation_rad, kClearTolerance_rad};
 }
 
 }  // namespace scorpius::agent

@@ -12,7 +12,9 @@
 namespace scorpius::agent {
 
 // nullopt when the DM found no target.
-[[nodiscard]] std::optional<KickToOrder> shootOrder(const ShootTrace& shoot, const AgentParams& p);
+// The shot's bearing tolerance comes from the room between its target and the nearer post.
+[[nodiscard]] std::optional<KickToOrder> shootOrder(const WorldModel& wm, const ShootTrace& shoot,
+                                                    const AgentParams& p);
 [[nodiscard]] std::optional<KickToOrder> passOrder(const PassTrace& pass);
 [[nodiscard]] KickToOrder dribbleOrder(const WorldModel& wm, double direction_rad,
                                        const AgentParams& p);

@@ -1,8 +1,8 @@
 #pragma once
 // Driving to a point with the sphere's first-order drive (simspark-protocols.md §5.5.4):
-// dv/dt = (vT/Pmax) P / tau - v / tau. The wanted velocity slows down so that coasting would
-// stop at the target (a coasting sphere covers v tau), and the force is what reaches it
-// within kResponse_s.
+// dv/dt = (vT/Pmax) P / tau - v / tau. The wanted velocity slows down so that active braking
+// at a planned deceleration stops at the target (the drive can brake, a coasting sphere would
+// need v tau), and the force is what reaches that velocity within kResponse_s.
 
 #include <Eigen/Core>
 

@@ -1,5 +1,6 @@
 #include "agent/skills/kick_to_skill.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -12,12 +13,20 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kCircle_m = 0.6;                // radius at which we walk round the ball
-constexpr double kCircleStep_rad = 50 * kDeg;    // how far round the circle each waypoint lies
+constexpr double kCircleStep_rad = 60 * kDeg;    // how far round the circle each waypoint lies
+constexpr double kCircle_mps = 1.5;              // speed through the circling waypoints
 constexpr double kBackToBehind_rad = 60 * kDeg;  // GoAround -> GoBehind below this
 constexpr double kBackToAround_rad = 75 * kDeg;  // GoBehind -> GoAround above this
 constexpr double kReachMargin_m = 0.01;
 constexpr double kWalkInAngle_rad = 15 * kDeg;
-constexpr double kArrive_mps = 0.25;
+constexpr double kArrive_mps = 1.0;         // lined up: run through the kick point this fast
+constexpr double kArriveOffLine_mps = 0.3;  // still turning onto the line: slower
+constexpr double kLead = 0.6;               // aim this far back along the line per metre of gap
+constexpr double kSlideZone_m = 0.1;        // this near the kick point we slide onto the line
+constexpr double kSlideStep_m = 0.05;       // aim this far ahead of us along the line
+constexpr double kSlideLateral_m = 0.12;    // farther off the line: curve in from behind first
+constexpr double kMinBehind_m = 0.15;       // never aim nearer the ball centre than this
+constexpr double kSlide_mps = 0.3;
 constexpr int kWaitKickCycles = 4;  // the kick acts 3 cycles after the command (§5.5.3)
 
 double bearing(const Eigen::Vector2d& v) {
@@ -51,6 +60,14 @@ double offKickLine(const WorldModel& wm, const Eigen::Vector2d& target_m) {
 
 bool inKickReach(const WorldModel& wm, const AgentParams& p, double margin_m) {
   return wm.ballFromMe().norm() <= p.body.kickReach_m - margin_m;
+}
+
+double kickTolerance(const KickToOrder& o, const AgentParams& p) {
+  return std::max(o.tolerance_rad, p.shoot.alignTolerance_rad);
+}
+
+bool kickReady(const WorldModel& wm, const KickToOrder& o, const AgentParams& p) {
+  return inKickReach(wm, p, kReachMargin_m) && offKickLine(wm, o.target_m) <= kickTolerance(o, p);
 }
 
 void KickToSkill::run(const WorldModel& wm, const KickToOrder& order, const AgentParams& p,
@@ -92,7 +109,9 @@ KickToSkill::State KickToSkill::goAround(const WorldModel& wm, const KickToOrder
   const double want = bearing(o.target_m - ball) + std::numbers::pi;
   const double turn = wrapAngle(want - now);
   const double next = now + std::copysign(std::min(std::abs(turn), kCircleStep_rad), turn);
-  driveTo(a, wm, ball + kCircle_m * Eigen::Vector2d(std::cos(next), std::sin(next)), p);
+  // Keep moving through the waypoints: stopping at each one is what made circling slow.
+  driveTo(a, wm, ball + kCircle_m * Eigen::Vector2d(std::cos(next), std::sin(next)), p,
+          p.body.maxSpeed_mps, kCircle_mps);
   return State::GoAround;
 }
 
@@ -100,23 +119,32 @@ KickToSkill::State KickToSkill::goBehind(const WorldModel& wm, const KickToOrder
                                          const AgentParams& p, Action& a) {
   const double off = offKickLine(wm, o.target_m);
   if (off > kBackToAround_rad) return State::GoAround;
-  if (off <= p.shoot.alignTolerance_rad && inKickReach(wm, p, kReachMargin_m)) return State::Kick;
-  const double dir = bearing(o.target_m - wm.ballPos());
+  if (kickReady(wm, o, p)) return State::Kick;
   const Eigen::Vector2d ball = wm.me.pos_m + wm.ballFromMe().head<2>();
-  // Lined up: keep walking in at kArrive_mps, so the kick reach (a few cm before the ball)
-  // comes quickly; the kick then fires before we would touch the ball.
-  const double arrive = off <= kWalkInAngle_rad ? kArrive_mps : 0.0;
-  driveTo(a, wm, behindBallPoint(ball, dir, p.shoot.behindDistance_m), p, p.body.maxSpeed_mps,
-          arrive);
+  const Eigen::Vector2d dir = (o.target_m - wm.ballPos()).normalized();
+  const double behind = (ball - wm.me.pos_m).dot(dir);  // along the kick line
+  const double lateral = std::abs(Eigen::Vector2d(-dir.y(), dir.x()).dot(wm.me.pos_m - ball));
+  const double d = p.shoot.behindDistance_m;
+  if (behind > d + kSlideZone_m || lateral > kSlideLateral_m) {
+    // Aim at a point back along the kick line, as far behind the kick point as we are from
+    // it: the path bends onto the line and we arrive moving along the kick direction, so the
+    // kick fires on the way in instead of after a stop (a stop costs drive time constants).
+    const Eigen::Vector2d kickPoint = ball - d * dir;
+    const double gap = (kickPoint - wm.me.pos_m).norm();
+    const double arrive = off <= kWalkInAngle_rad ? kArrive_mps : kArriveOffLine_mps;
+    driveTo(a, wm, kickPoint - kLead * gap * dir, p, p.body.maxSpeed_mps, arrive);
+  } else {
+    // Close to the ball: slide onto the line a little ahead of where we are, so the bearing
+    // turns onto the kick direction while we close in on the reach.
+    const Eigen::Vector2d aim = ball - std::max(behind - kSlideStep_m, kMinBehind_m) * dir;
+    driveTo(a, wm, aim, p, p.body.maxSpeed_mps, kSlide_mps);
+  }
   return State::GoBehind;
 }
 
 KickToSkill::State KickToSkill::doKick(const WorldModel& wm, const KickToOrder& o,
                                        const AgentParams& p, Action& a) {
-  if (offKickLine(wm, o.target_m) > p.shoot.alignTolerance_rad ||
-      !inKickReach(wm, p, kReachMargin_m)) {
-    return State::GoBehind;
-  }
+  if (!kickReady(wm, o, p)) return State::GoBehind;
   kick(a, o.elevation_rad, o.power, p.body);
   drive(a, Eigen::Vector3d::Zero(), p.body);
   return State::WaitKick;

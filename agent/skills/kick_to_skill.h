@@ -3,8 +3,8 @@
 // only in front of himself (the kick goes along the agent->ball bearing), so he first gets
 // behind the ball (Fig. 4): a CABSL-style state machine
 //   GoAround  (on the wrong side: circle the ball without pushing it)
-//   GoBehind  (to the point behind the ball on the line to the target)
-//   Kick      (in reach and aligned: kick)
+//   GoBehind  (onto the kick line behind the ball and in along it, without stopping)
+//   Kick      (in reach and the bearing within the order's tolerance: kick)
 //   WaitKick  (the kick takes a few cycles to act)
 //   Done
 // Each state is one function that writes commands and returns the next state.
@@ -25,6 +25,10 @@ struct KickToOrder {
   Eigen::Vector2d target_m = Eigen::Vector2d::Zero();  // own-side frame
   double power = 0.0;
   double elevation_rad = 0.0;
+  // How far the kick bearing may be off the line to the target and still do its job (a shot
+  // still inside the posts, a pass inside its allowed error); never below
+  // ShootParams::alignTolerance_rad. Wider tolerances kick sooner.
+  double tolerance_rad = 0.0;
 };
 
 class KickToSkill {
@@ -57,5 +61,9 @@ class KickToSkill {
 // between ball->us and the backwards kick direction) and whether the ball is in kick reach.
 [[nodiscard]] double offKickLine(const WorldModel& wm, const Eigen::Vector2d& target_m);
 [[nodiscard]] bool inKickReach(const WorldModel& wm, const AgentParams& p, double margin_m);
+// The order's bearing tolerance (at least ShootParams::alignTolerance_rad), and whether a kick
+// commanded now would act: the ball in reach and the bearing inside that tolerance.
+[[nodiscard]] double kickTolerance(const KickToOrder& o, const AgentParams& p);
+[[nodiscard]] bool kickReady(const WorldModel& wm, const KickToOrder& o, const AgentParams& p);
 
 }  // namespace scorpius::agent

@@ -1,14 +1,21 @@
-// Overlay benchmark: buildOverlays per frame with every layer for 22 players, and the whole
-// render pipeline (build + Renderer::renderInto at 1280x720) with and without overlays.
+// Overlay benchmark: buildOverlays per frame with every layer for 22 players; render only
+// (build + Renderer::renderInto at 1280x720) with and without overlays; and the full pipeline
+// (build + render on this thread, PNG encode + atomic write on a FrameSink worker, as the
+// monitor streams) with and without overlays, in alternating rounds so load drift hits both.
+// The target (issue 7) is the full pipeline with overlays at >= 90 % of the one without.
 // Usage: bench_overlays [--frames N] [--layers all|strategy,areas,...]. Ends with one line of JSON.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "overlay_scene.h"
 #include "overlays/build_overlays.h"
+#include "render/frame_sink.h"
 #include "render/renderer.h"
 
 namespace {
@@ -26,6 +33,45 @@ Frame frameAt(const Frame& base, int i) {
   f.ball.pos_m.x() += 0.01 * (i % 50);
   f.game.time_s += 0.02 * i;
   return f;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+struct PipelineInputs {
+  render::Renderer& renderer;
+  const Frame& base;
+  const std::vector<DecisionTrace>& traces;
+  const overlays::OverlayOptions& options;
+  const overlays::Theme& theme;
+};
+
+// Frames per second of `frames` frames through render + FrameSink (one encoder thread) into
+// `dir`; with or without the overlays, which are built per frame like the monitor does.
+double pipelineFps(const PipelineInputs& in, int first, int frames, bool withOverlays,
+                   const std::filesystem::path& dir) {
+  render::FrameSinkOptions sinkOptions;
+  sinkOptions.dir = dir;
+  auto sink = render::FrameSink::create(sinkOptions);
+  if (!sink) {
+    std::fprintf(stderr, "bench_overlays: %s\n", sink.error().message.c_str());
+    std::exit(1);
+  }
+  const auto start = Clock::now();
+  for (int i = first; i < first + frames; ++i) {
+    const Frame f = frameAt(in.base, i);
+    const render::DrawList list =
+        withOverlays ? overlays::buildOverlays(f, in.traces, {}, in.options, in.theme)
+                     : render::DrawList{};
+    render::Image image = (*sink)->takeSpareImage();
+    if (!in.renderer.renderInto(f, list, image)) std::exit(1);
+    const render::FrameInfo info{static_cast<std::uint64_t>(i), f.game.time_s, 1, "PlayOn", 1, 0};
+    if (!(*sink)->submit(std::move(image), info)) std::exit(1);
+  }
+  if (!(*sink)->finish()) std::exit(1);
+  return frames / seconds(Clock::now() - start);
 }
 
 }  // namespace
@@ -85,6 +131,23 @@ int main(int argc, char** argv) {
   }
   const double fpsPlain = frames / seconds(plain), fpsOverlays = frames / seconds(withOverlays);
   const double ratio = fpsOverlays / fpsPlain;
+
+  // 3. The full pipeline, in 5 alternating rounds; medians.
+  char dirTemplate[] = "/dev/shm/scorpius-bench-overlays-XXXXXX";
+  if (!std::filesystem::is_directory("/dev/shm"))
+    std::snprintf(dirTemplate, sizeof dirTemplate, "/tmp/scorpius-bench-overlays-XXXXXX");
+  if (mkdtemp(dirTemplate) == nullptr) return 1;
+  const std::filesystem::path tmp = dirTemplate;
+  const PipelineInputs inputs{**renderer, base, traces, options, theme};
+  std::vector<double> pipePlain, pipeOverlays;
+  const int perRound = std::max(4, frames / 5);
+  for (int round = 0; round < 5; ++round) {
+    pipePlain.push_back(pipelineFps(inputs, round * perRound, perRound, false, tmp / "plain"));
+    pipeOverlays.push_back(pipelineFps(inputs, round * perRound, perRound, true, tmp / "with"));
+  }
+  std::filesystem::remove_all(tmp);
+  const double pipelinePlain = median(pipePlain), pipelineOverlays = median(pipeOverlays);
+  const double pipelineRatio = pipelineOverlays / pipelinePlain;
   double load = 0.0;
   if (FILE* f = std::fopen("/proc/loadavg", "r")) {
     if (std::fscanf(f, "%lf", &load) != 1) load = 0.0;
@@ -92,12 +155,20 @@ int main(int argc, char** argv) {
   }
   std::printf("buildOverlays: %.1f us per frame, %zu commands (22 players, all layers)\n", build_us,
               commands);
-  std::printf("pipeline 1280x720 broadcast: %.1f fps without overlays, %.1f fps with (%.0f %%)\n",
-              fpsPlain, fpsOverlays, 100.0 * ratio);
+  std::printf(
+      "render only 1280x720 broadcast: %.1f fps without overlays, %.1f fps with (%.0f %%)\n",
+      fpsPlain, fpsOverlays, 100.0 * ratio);
+  std::printf(
+      "full pipeline (render + PNG encode on 1 sink worker): %.1f fps without overlays, %.1f fps "
+      "with (%.0f %%, target 90 %%)\n",
+      pipelinePlain, pipelineOverlays, 100.0 * pipelineRatio);
   std::printf("load average (1 min) %.2f, %d frames\n", load, frames);
   std::printf(
       "{\"bench\":\"overlays\",\"build_us\":%.1f,\"commands\":%zu,\"fps_plain\":%.1f,"
-      "\"fps_overlays\":%.1f,\"ratio\":%.3f,\"target_ratio\":0.9,\"frames\":%d,\"load\":%.2f}\n",
-      build_us, commands, fpsPlain, fpsOverlays, ratio, frames, load);
+      "\"fps_overlays\":%.1f,\"ratio\":%.3f,\"pipeline_fps_plain\":%.1f,"
+      "\"pipeline_fps_overlays\":%.1f,\"pipeline_ratio\":%.3f,\"target_ratio\":0.9,"
+      "\"frames\":%d,\"load\":%.2f}\n",
+      build_us, commands, fpsPlain, fpsOverlays, ratio, pipelinePlain, pipelineOverlays,
+      pipelineRatio, frames, load);
   return 0;
 }

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "fuzzy_test_paths.h"
 
 namespace scorpius::agent {
@@ -49,6 +53,36 @@ TEST_F(StrategyTest, SwitchesExactlyAtTheSectionBoundaries) {
   EXPECT_NEAR(switches[1], 0.0, 0.05);
   EXPECT_NEAR(switches[2], 7.5, 0.05);
   EXPECT_EQ(last, Strategy::GoodToGoal);
+}
+
+// The trace's fired rules come from the lookup's memberships without an inference: at the
+// Sec1/Sec2 boundary (Fig. 8b ramps from -9 to -6) the first two rules fire at 0.5 each, deep
+// in Sec3 only the Attack rule fires, and they agree with fuzzylite's own activations.
+TEST_F(StrategyTest, FiredRulesFromTheLookupMatchFuzzylitesActivations) {
+  const std::vector<std::string> boundary =
+      engine_->firedRules(engine_->lookup(-7.5, BallOwnership::Unknown));
+  ASSERT_EQ(boundary.size(), 2u);
+  EXPECT_EQ(boundary[0], "if BallPosition is Sec1 then Strategy is Danger @0.50");
+  EXPECT_EQ(boundary[1], "if BallPosition is Sec2 then Strategy is Careful @0.50");
+  const std::vector<std::string> attack =
+      engine_->firedRules(engine_->lookup(4.0, BallOwnership::Unknown));
+  ASSERT_EQ(attack.size(), 1u);
+  EXPECT_EQ(attack[0], "if BallPosition is Sec3 then Strategy is Attack @1.00");
+  for (double x : {-13.0, -8.2, -1.0, 0.7, 8.0}) {
+    FuzzyTrace trace;
+    engine_->infer(x, BallOwnership::Unknown, &trace);
+    const auto fired = engine_->firedRules(engine_->lookup(x, BallOwnership::Unknown));
+    std::size_t expected = 0;
+    for (const FuzzyRuleTrace& r : trace.rules) expected += r.activation > 0.005 ? 1 : 0;
+    EXPECT_GE(fired.size(), expected) << x;
+    for (const FuzzyRuleTrace& r : trace.rules) {
+      if (r.activation <= 0.005) continue;
+      const auto hit = std::find_if(fired.begin(), fired.end(),
+                                    [&](const std::string& f) { return f.rfind(r.text, 0) == 0; });
+      ASSERT_NE(hit, fired.end()) << x << ": " << r.text;
+      EXPECT_NEAR(std::stod(hit->substr(hit->find('@') + 1)), r.activation, 0.02) << x;
+    }
+  }
 }
 
 TEST_F(StrategyTest, AtABoundaryBothNeighboursHalfActive) {

@@ -48,13 +48,13 @@ struct Selected {
   std::vector<CheckTrace> checks;
 };
 
-Selected select(const WorldModel& wm, bool hasBall, bool nearest = true) {
+Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool indirect = false) {
   const AgentParams p = shippedParams();
   Phase1Inputs in;
   in.markArea = {{-15, -10}, {15, 10}};
   Selected r;
   r.phase1 = runPhase1(wm, in, p);
-  const SelectionInputs si{wm, r.phase1, hasBall, nearest, true, true};
+  const SelectionInputs si{wm, r.phase1, hasBall, nearest, true, true, indirect};
   r.selection = selectAction(si, r.checks);
   return r;
 }
@@ -74,6 +74,24 @@ TEST(ActionSelection, FreeShotIsTakenFirst) {
   EXPECT_EQ(r.selection.action, PlayAction::Shoot);
   EXPECT_EQ(names(r.checks), (Names{"Shoot+"}));
   EXPECT_NE(r.checks[0].reason.find("dt "), std::string::npos) << r.checks[0].reason;
+}
+
+// Our kick-off or free kick is indirect (simspark-protocols.md 6.2): even with a free shot the
+// taker passes, and without a receiver he clears rather than dribbles (no second touch).
+TEST(ActionSelection, AnIndirectRestartIsPassedNeverShotOrDribbled) {
+  WorldModel wm = onTheBall({11.3, 0.0}, {11.6, 0.0});
+  wm.playMode = PlayMode::FreeKickLeft;
+  add(wm.teammates, Side::Left, 10, {11.6, 4.0});
+  const Selected r = select(wm, true, true, true);
+  ASSERT_TRUE(r.phase1.shoot.ok);  // the shot itself would be free
+  EXPECT_EQ(r.selection.action, PlayAction::Pass);
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "Pass+"}));
+  EXPECT_NE(r.checks[0].reason.find("indirect"), std::string::npos) << r.checks[0].reason;
+
+  const Selected alone = select(onTheBall({0.0, 0.0}, {0.3, 0.0}), true, true, true);
+  ASSERT_TRUE(alone.phase1.dribble.ok);
+  EXPECT_EQ(alone.selection.action, PlayAction::Clear);
+  EXPECT_EQ(names(alone.checks), (Names{"Shoot-", "Pass-", "Dribble-", "Clear+"}));
 }
 
 TEST(ActionSelection, BlockedShotFallsToAFreePass) {

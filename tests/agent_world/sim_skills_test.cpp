@@ -37,7 +37,7 @@ struct Shooter {
       drive(a, Eigen::Vector3d::Zero(), p->body);
       return;
     }
-    const auto order = shootOrder(shootToGoal(wm, *p), *p)
+    const auto order = shootOrder(wm, shootToGoal(wm, *p), *p)
                            .value_or(KickToOrder{wm.theirGoal(), p->body.maxKickForce, 0.0});
     if (skill.state() == KickToSkill::State::Done) skill.reset();
     skill.run(wm, order, *p, a, path);
@@ -50,6 +50,11 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
+// Each trial must score within kShotCycles (game time, not wall clock): from 1.5 m in front of
+// the ball, circling it takes about 1.7 s and the shot up to 0.8 s; running in along the kick
+// line instead of stopping behind the ball keeps every trial under 4 s (p50 2.1 s measured).
+constexpr int kShotCycles = 200;
+
 TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelError) {
   SimHarness h(20261213);
   Shooter shooter{&h.params};
@@ -57,7 +62,7 @@ TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelE
   ASSERT_TRUE(h.cyclesUntilReady(200));
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> bx(3.0, 10.0), by(-5.0, 5.0), ang(-3.14159, 3.14159);
-  std::vector<double> selfErr, ballErr;
+  std::vector<double> selfErr, ballErr, toGoal;
   int goals = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const double x = bx(rng), y = by(rng), a = ang(rng);
@@ -65,7 +70,8 @@ TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelE
     shooter.skill.reset();
     const std::size_t before = h.events().size();
     bool scored = false;
-    for (int c = 0; c < 1000 && !scored; ++c) {
+    int c = 0;
+    for (; c < kShotCycles && !scored; ++c) {
       h.cycle();
       for (std::size_t e = before; e < h.events().size(); ++e) {
         scored = scored ||
@@ -80,18 +86,21 @@ TEST(SimSkills, ShootsIntoTheEmptyGoalFromTenRandomStartsWithABoundedWorldModelE
       }
     }
     goals += scored ? 1 : 0;
+    if (scored) toGoal.push_back(c * 0.02);
     EXPECT_TRUE(scored) << "trial " << trial << " from ball (" << x << ", " << y << ")";
-    for (int c = 0; c < 10; ++c) h.cycle();  // let the referee settle Goal_Left
+    for (int s = 0; s < 10; ++s) h.cycle();  // let the referee settle Goal_Left
   }
   EXPECT_EQ(goals, 10);
+  RecordProperty("to_goal_p50_s", std::to_string(percentile(toGoal, 0.5)));
+  RecordProperty("to_goal_max_s", std::to_string(percentile(toGoal, 1.0)));
   RecordProperty("self_p50_m", std::to_string(percentile(selfErr, 0.5)));
   RecordProperty("self_p95_m", std::to_string(percentile(selfErr, 0.95)));
   RecordProperty("ball_p50_m", std::to_string(percentile(ballErr, 0.5)));
   RecordProperty("ball_p95_m", std::to_string(percentile(ballErr, 0.95)));
   EXPECT_LT(percentile(selfErr, 0.95), 0.10);
   EXPECT_LT(percentile(ballErr, 0.95), 0.30);
-  EXPECT_GT(selfErr.size(), 500u);
-  EXPECT_GT(ballErr.size(), 300u);
+  EXPECT_GT(selfErr.size(), 300u);
+  EXPECT_GT(ballErr.size(), 150u);
 }
 
 TEST(SimSkills, ASecurePassArrives) {
@@ -126,14 +135,19 @@ TEST(SimSkills, ASecurePassArrives) {
   ASSERT_TRUE(h.cyclesUntilReady(200));
   h.trainer(place(0.0, 0.0, 9, -0.6, -0.3) + "(agent (team Left)(unum 7)(pos 7 2 0.22))");
   double closest = 1e9;
+  int kickedAt = -1;
   for (int c = 0; c < 400; ++c) {
     h.cycle();
     if (!kicked) continue;
+    if (kickedAt < 0) kickedAt = c;
     const sim::AgentBody* r = h.body(Side::Left, 7);
     ASSERT_NE(r, nullptr);
     closest = std::min(closest, (h.truth().ball.pos_m.head<2>() - r->pos_m.head<2>()).norm());
   }
   ASSERT_TRUE(kicked);
+  // From 0.67 m beside the ball to the kick, running in along the kick line: about a second.
+  EXPECT_LT(kickedAt, 75);
+  RecordProperty("pass_kicked_after_cycles", std::to_string(kickedAt));
   EXPECT_EQ(verdict.type, PassType::Secure);
   EXPECT_TRUE(verdict.ok);
   // The ball reaches the receiver: it touches him (0.22 + 0.042) or stops within his reach.

@@ -3,15 +3,19 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
+#include "agent/decide/time_models.h"
 #include "agent/skills/ball_skills.h"
 #include "agent/skills/basic_skills.h"
 #include "agent/skills/find_ball_skill.h"
+#include "agent/skills/intercept.h"
 #include "agent/skills/kick_to_skill.h"
 #include "agent/skills/say_skill.h"
 #include "agent/world/say_codec.h"
 #include "protocol/agent_effectors.h"
+#include "soccer/ball_model.h"
 #include "tests/agent_world/scenario_world.h"
 
 namespace scorpius::agent {
@@ -57,6 +61,73 @@ TEST(KickToSkill, BehindTheBallAndAlignedItKicksForward) {
     EXPECT_FALSE(next.kick.has_value());
   }
   EXPECT_EQ(s.state(), KickToSkill::State::Done);
+}
+
+// 4 degrees off the kick line, 0.24 m from the ball: a shot whose order allows 5 degrees (the
+// room to the posts) kicks at once; with the least tolerance (1.5 degrees) it walks in.
+TEST(KickToSkill, KicksAsSoonAsTheBearingIsInsideTheOrdersTolerance) {
+  const AgentParams p;
+  const double off = 4.0 * std::numbers::pi / 180.0;
+  const double d = p.shoot.behindDistance_m;
+  WorldModel wm = scenario({-d * std::cos(off), d * std::sin(off)}, {0.0, 0.0});
+  wm.me.z_m = 0.22;
+  const double wide = 5.0 * std::numbers::pi / 180.0;
+  KickToSkill loose;
+  Action a;
+  std::vector<SkillTrace> path;
+  loose.run(wm, {{15.0, 0.0}, 100.0, 0.0, wide}, p, a, path);
+  EXPECT_EQ(loose.state(), KickToSkill::State::WaitKick);
+  EXPECT_TRUE(a.kick.has_value());
+  KickToSkill tight;
+  Action b;
+  tight.run(wm, {{15.0, 0.0}, 100.0, 0.0, 0.0}, p, b, path);
+  EXPECT_EQ(tight.state(), KickToSkill::State::GoBehind);
+  EXPECT_FALSE(b.kick.has_value());
+  ASSERT_TRUE(b.drive.has_value());
+  // It steers back onto the line (towards -y) while moving in (+x), without stopping.
+  EXPECT_LT(b.drive->y(), 0.0);
+  EXPECT_GT(b.drive->x(), 0.0);
+}
+
+TEST(KickToSkill, ShotToleranceIsTheRoomToTheNearerPost) {
+  const AgentParams p;
+  WorldModel wm = scenario({9.5, 0.0}, {10.0, 0.0});
+  ShootTrace shot;
+  shot.ok = true;
+  shot.chosen = 0;
+  ShootTargetTrace t;
+  t.shot.target_m = {wm.field.halfLength(), 0.5};
+  shot.targets.push_back(t);
+  const auto o = shootOrder(wm, shot, p);
+  ASSERT_TRUE(o.has_value());
+  // 2.1 m goal: 1.05 - 0.042 - 0.5 = 0.508 m of room over the distance; 60 % of that angle.
+  ASSERT_DOUBLE_EQ(wm.field.goalWidth_m, 2.1);
+  const double dist = std::hypot(wm.field.halfLength() - 10.0, 0.5);
+  EXPECT_NEAR(o->tolerance_rad, 0.6 * std::atan2(0.508, dist), 1e-9);
+  EXPECT_GT(kickTolerance(*o, p), p.shoot.alignTolerance_rad);
+}
+
+// A ball rolling across in front of us is met on its path, where we get no later than it; one
+// rolling away faster than we run is not, so the fallback (its slow point) is returned.
+TEST(Intercept, MeetsTheRollingBallOnItsPredictedPath) {
+  const AgentParams p;
+  WorldModel wm = scenario({0.0, 3.0}, {-4.0, 0.0});
+  wm.ball.state.vel_mps = {4.0, 0.0, 0.0};
+  const Interception i = interceptBall(wm, p, {99.0, 99.0});
+  ASSERT_TRUE(i.reachable);
+  EXPECT_NEAR(i.point_m.y(), 0.0, 1e-6);
+  EXPECT_GT(i.point_m.x(), -4.0);
+  EXPECT_GT(i.time_s, 0.0);
+  const BallState at = ball::predict(wm.ball.state, i.time_s, p.ballModel);
+  EXPECT_NEAR((at.pos_m.head<2>() - i.point_m).norm(), 0.0, 1e-9);
+  EXPECT_LE((i.point_m - wm.me.pos_m).norm() - p.body.kickReach_m,
+            travelDistance(i.time_s, p.body) + 1e-9);
+
+  WorldModel away = scenario({-6.0, 0.0}, {0.0, 0.0});
+  away.ball.state.vel_mps = {12.0, 0.0, 0.0};
+  const Interception j = interceptBall(away, p, {99.0, 99.0}, 1.0);
+  EXPECT_FALSE(j.reachable);
+  EXPECT_EQ(j.point_m, Eigen::Vector2d(99.0, 99.0));
 }
 
 TEST(FindBall, TracksTheBallAndSearchesTowardsWhereItWasLastSeen) {

@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <variant>
 
 #include "overlay_scene.h"
 #include "overlays/ball_path_history.h"
@@ -145,6 +150,49 @@ TEST(BuildOverlays, IsPure) {
     EXPECT_EQ(a[i].rgba, b[i].rgba);
     EXPECT_EQ(a[i].source.check, b[i].source.check);
     EXPECT_EQ(a[i].shape.index(), b[i].shape.index());
+  }
+}
+
+// The screen panels (strategy and ownership per team, legend, focus) of every frame size stay
+// inside the frame, apart from each other, and hold their text.
+TEST(BuildOverlays, ScreenPanelsNeverOverlapAtAnyFrameSize) {
+  struct Box {
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    [[nodiscard]] double area() const { return (x1 - x0) * (y1 - y0); }
+  };
+  for (const auto& [w, h, focus] : {std::tuple{640, 360, 0}, std::tuple{640, 360, 10},
+                                    std::tuple{960, 540, 10}, std::tuple{1280, 720, 10}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " focus " + std::to_string(focus));
+    OverlayOptions o;
+    o.viewportWidth = w;
+    o.viewportHeight = h;
+    o.focusUnum = focus;
+    o.focusSide = Side::Left;
+    std::map<std::pair<std::string, int>, Box> panels;  // the largest fill of each group
+    for (const DrawCmd& c : build(o)) {
+      const auto* poly = std::get_if<render::ConvexPolyFilled>(&c.shape);
+      if (c.space != render::Space::Screen || poly == nullptr) continue;
+      Box b;
+      for (const auto& p : poly->points) {
+        b = {std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()),
+             std::max(b.y1, p.y())};
+      }
+      const auto key = std::make_pair(c.source.check, c.source.side);
+      if (b.area() > panels[key].area() || !panels.contains(key)) panels[key] = b;
+    }
+    // Focus on L10 keeps the left team: strategy, ownership, legend and focus.
+    ASSERT_EQ(panels.size(), focus == 0 ? 5U : 4U);
+    for (const auto& [key, b] : panels) {
+      EXPECT_GE(b.x0, 0.0) << key.first;
+      EXPECT_GE(b.y0, 0.0) << key.first;
+      EXPECT_LE(b.x1, w) << key.first;
+      EXPECT_LE(b.y1, h) << key.first;
+      for (const auto& [other, c] : panels) {
+        if (other == key) continue;
+        const bool apart = b.x1 <= c.x0 || c.x1 <= b.x0 || b.y1 <= c.y0 || c.y1 <= b.y0;
+        EXPECT_TRUE(apart) << key.first << " " << key.second << " overlaps " << other.first;
+      }
+    }
   }
 }
 

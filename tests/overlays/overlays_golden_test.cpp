@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "golden_support.h"
 #include "monitor/roboviz_receiver.h"
-#include "overlay_golden.h"
 #include "overlay_scene.h"
 #include "overlays/build_overlays.h"
 #include "render/renderer.h"
@@ -14,6 +14,10 @@ namespace scorpius::overlays::testing {
 namespace {
 
 constexpr int kWidth = 960, kHeight = 540;
+
+// tests/golden/overlays/<name>.png; failures as <build>/golden-failures/overlays_<name>_*.png.
+const render::testing::GoldenFolder kGoldens{
+    std::filesystem::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "overlays", "overlays_"};
 
 class OverlayGolden : public ::testing::Test {
  protected:
@@ -47,7 +51,7 @@ class OverlayGolden : public ::testing::Test {
     const render::DrawList list = buildOverlays(frame, traces, roboviz, o, defaultTheme());
     auto image = renderer_->render(frame, list);
     ASSERT_TRUE(image.ok()) << image.error().message;
-    expectMatchesGolden(*image, name);
+    render::testing::expectMatchesGolden(*image, name, kGoldens);
   }
 
   static render::Renderer* renderer_;
@@ -71,6 +75,27 @@ TEST_F(OverlayGolden, FocusOnLeftTen) {
   o.focusUnum = 10;
   o.focusSide = Side::Left;
   check(o, {}, "focus_left10");
+}
+
+// At 640x360 the text cannot shrink with the frame (it would stop being legible), so the panels
+// must make room for it: nothing may overlap (build_overlays_test checks the boxes).
+TEST_F(OverlayGolden, AllLayersAt640x360) {
+  render::RenderOptions ro;
+  ro.width = 640;
+  ro.height = 360;
+  ro.camera = render::CameraKind::TopDown;
+  ro.assetDir = SCORPIUS_ASSET_DIR;
+  auto renderer = render::Renderer::create(ro);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  OverlayOptions o;
+  o.viewportWidth = 640;
+  o.viewportHeight = 360;
+  o.actualBallPath = overlayActualPath();
+  const Frame frame = overlayFrame();
+  const render::DrawList list = buildOverlays(frame, overlayTraces(), {}, o, defaultTheme());
+  auto image = (*renderer)->render(frame, list);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  render::testing::expectMatchesGolden(*image, "all_640x360", kGoldens);
 }
 
 TEST_F(OverlayGolden, RoboVizDatagramSet) {

@@ -8,4 +8,7 @@ scorpius_test(protocol_tests
     sphere_kicks_test.cpp
     monitor_errors_test.cpp
     monitor_encoder_test.cpp
+    fuzz_findings_test.cpp
+    monitor_limits_test.cpp
+    roboviz_limits_test.cpp
   DEPS protocol ZLIB::ZLIB)

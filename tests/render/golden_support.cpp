@@ -1,5 +1,6 @@
 #include "golden_support.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string_view>
@@ -12,8 +13,6 @@
 namespace scorpius::render::testing {
 namespace {
 
-const std::filesystem::path kGoldenDir =
-    std::filesystem::path(SCORPIUS_TEST_DIR) / ".." / "golden" / "render";
 const std::filesystem::path kFailureDir =
     std::filesystem::path(SCORPIUS_BINARY_DIR) / "golden-failures";
 
@@ -31,10 +30,14 @@ void writePng(const Image& image, const std::filesystem::path& path, const PngOp
 
 }  // namespace
 
-void expectMatchesGolden(const Image& actual, const std::string& name) {
-  const std::filesystem::path golden = kGoldenDir / (name + ".png");
+GoldenFolder renderGoldens() {
+  return {std::filesystem::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render", ""};
+}
+
+void expectMatchesGolden(const Image& actual, const std::string& name, const GoldenFolder& folder) {
+  const std::filesystem::path golden = folder.dir / (name + ".png");
   if (regenerating()) {
-    std::filesystem::create_directories(kGoldenDir);
+    std::filesystem::create_directories(folder.dir);
     writePng(actual, golden, PngOptions{9, PngFilter::None});
     std::printf("regenerated %s\n", golden.lexically_normal().c_str());
     return;
@@ -45,7 +48,7 @@ void expectMatchesGolden(const Image& actual, const std::string& name) {
   const CompareResult result = compareImages(*expected, actual);
   if (result.match) return;
   std::filesystem::create_directories(kFailureDir);
-  const auto base = kFailureDir / name;
+  const auto base = kFailureDir / (folder.failurePrefix + name);
   writePng(*expected, base.string() + "_expected.png", PngOptions{});
   writePng(actual, base.string() + "_actual.png", PngOptions{});
   writePng(result.diff, base.string() + "_diff.png", PngOptions{});

@@ -40,11 +40,16 @@ TEST_F(Tessellation, ConeFanSpansItsAngleAtItsLength) {
   list.addCone(V(2, 1, 0), std::numbers::pi / 2, 0.3, 5.0, {1, 1, 0, 0.5f});
   tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
   ASSERT_EQ(batch.ranges().size(), 1U);
-  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_TRIANGLE_FAN));
+  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_TRIANGLES));  // the fan as a list
   const auto& v = batch.vertices();
-  EXPECT_FLOAT_EQ(v[0].x, 2.0f);
-  EXPECT_FLOAT_EQ(v[0].z, kOverlayLift_m);  // ground overlays sit 1 cm above the grass
+  ASSERT_EQ(v.size() % 3, 0U);
+  for (std::size_t i = 0; i < v.size(); i += 3) {  // every triangle starts at the apex
+    EXPECT_FLOAT_EQ(v[i].x, 2.0f);
+    EXPECT_FLOAT_EQ(v[i].y, 1.0f);
+    EXPECT_FLOAT_EQ(v[i].z, kOverlayLift_m);  // ground overlays sit 1 cm above the grass
+  }
   for (std::size_t i = 1; i < v.size(); ++i) {
+    if (i % 3 == 0) continue;
     const double dx = v[i].x - 2.0, dy = v[i].y - 1.0;
     EXPECT_NEAR(std::hypot(dx, dy), 5.0, 1e-5);
     EXPECT_LE(std::abs(std::atan2(dy, dx) - std::numbers::pi / 2), 0.3 + 1e-6);
@@ -60,10 +65,42 @@ TEST_F(Tessellation, LayersDrawInAscendingOrderWithTheirWidths) {
   list.addDisc(V(0, 0, 0), 2.0, {0, 1, 0, 1}, false, 2.5f);
   tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
   ASSERT_EQ(batch.ranges().size(), 2U);
-  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_LINE_LOOP));  // layer 1 first
+  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_LINES));  // layer 1 first
   EXPECT_FLOAT_EQ(batch.ranges()[0].lineWidth_px, 2.5f);
+  EXPECT_EQ(batch.ranges()[0].count % 2, 0);  // the outline as closed segments
   EXPECT_EQ(batch.ranges()[1].mode, static_cast<GLenum>(GL_LINES));
   EXPECT_FLOAT_EQ(batch.ranges()[1].lineWidth_px, 4.0f);
+}
+
+TEST_F(Tessellation, ConsecutiveCommandsOfOneStyleShareADrawCall) {
+  DrawList list;
+  list.addDisc(V(0, 0, 0), 1.0, {1, 0, 0, 0.5f});
+  list.addCone(V(1, 0, 0), 0.0, 0.4, 3.0, {0, 1, 0, 0.5f});
+  list.addLine(V(0, 0, 0), V(1, 0, 0), {1, 1, 1, 1}, 2.0f);
+  list.addPolyline({V(0, 0, 0), V(1, 1, 0), V(2, 0, 0)}, {1, 1, 1, 1}, 2.0f);
+  list.addLine(V(0, 0, 0), V(1, 0, 0), {1, 1, 1, 1}, 3.0f);  // another width: a new draw
+  list.addConvexPolyFilled({V(0, 0, 0), V(1, 0, 0), V(1, 1, 0)}, {0, 0, 1, 0.5f});
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  ASSERT_EQ(batch.ranges().size(), 4U);
+  EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_TRIANGLES));  // disc + cone
+  EXPECT_EQ(batch.ranges()[1].mode, static_cast<GLenum>(GL_LINES));      // line + polyline
+  EXPECT_EQ(batch.ranges()[1].count, 2 + 4);
+  EXPECT_FLOAT_EQ(batch.ranges()[2].lineWidth_px, 3.0f);
+  EXPECT_EQ(batch.ranges()[3].count, 3);  // drawn after the lines, as listed
+}
+
+TEST_F(Tessellation, WorldCirclesGetAsManySegmentsAsTheyArePixelsInRadius) {
+  const auto segmentsOf = [&](double radius_m) {
+    DrawList list;
+    list.addDisc(V(0, 0, 0), radius_m, {1, 1, 1, 1}, false, 1.0f);
+    batch.clear();
+    tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+    return batch.ranges().at(0).count / 2;
+  };
+  const double pxPerMetre = camera.pixelsPerMetreAtUnitDistance;  // top view: orthographic
+  EXPECT_EQ(segmentsOf(4.0 / pxPerMetre), 12);   // a 4 px ring still looks round with 12
+  EXPECT_EQ(segmentsOf(30.0 / pxPerMetre), 30);  // one segment per pixel of radius
+  EXPECT_EQ(segmentsOf(9.15), 48);               // the centre circle size: the old fixed 48
 }
 
 TEST_F(Tessellation, CentredTextIsCentredOnItsAnchor) {

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "render/overlay_tessellator.h"
 #include "render/renderer.h"
@@ -76,6 +78,28 @@ TEST_F(RendererScene, SameFrameGivesIdenticalBytes) {
   EXPECT_NE(first->rgba, renderer->render(other, DrawList{})->rgba);
 }
 
+// A fixed camera's background is copied from the one saved on its second frame: every frame
+// must still be the one a fresh draw gives, and a new camera or field must not reuse it.
+TEST_F(RendererScene, SavedBackgroundGivesTheDrawnFrameAndFollowsCameraAndField) {
+  const auto renderThrice = [&](const Frame& f) {
+    std::vector<std::vector<std::uint8_t>> images;
+    for (int i = 0; i < 3; ++i) images.push_back(renderer->render(f, overlaySampler())->rgba);
+    EXPECT_EQ(images[0], images[1]);  // drawn, drawn and saved
+    EXPECT_EQ(images[0], images[2]);  // copied from the saved background
+    return images[0];
+  };
+  const auto topDown = renderThrice(frame);
+  Frame smallField = frame;
+  smallField.field.length_m = 20.0;  // other markings (the top view also zooms in)
+  const auto small = renderThrice(smallField);
+  EXPECT_NE(small, topDown);
+  renderer->setCamera(CameraKind::Broadcast);
+  const auto broadcast = renderThrice(frame);
+  EXPECT_NE(broadcast, topDown);
+  renderer->setCamera(CameraKind::TopDown);
+  EXPECT_EQ(renderThrice(frame), topDown);
+}
+
 TEST_F(RendererScene, TopDownPutsMarkingsAndTeamsWhereTheGeometrySays) {
   auto image = renderer->render(frame, DrawList{});
   ASSERT_TRUE(image.ok()) << image.error().message;
@@ -117,6 +141,9 @@ TEST(Renderer, MsaaIsRealAndDiffersFromTheDefault) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(b->width, 320);
   EXPECT_NE(a->rgba, b->rgba);  // edges are smoothed: 4 coverage samples per pixel
+  // The saved background is multisampled too: the third frame (copied) equals the first.
+  ASSERT_TRUE((*msaa)->render(sphereKickOff(), DrawList{}).ok());
+  EXPECT_EQ((*msaa)->render(sphereKickOff(), DrawList{})->rgba, b->rgba);
 }
 
 TEST(SceneLabels, ClockIsMinutesAndSecondsOfGameTime) {

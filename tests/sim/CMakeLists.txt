@@ -9,4 +9,8 @@ scorpius_test(sim_tests
     determinism_test.cpp
     gateway_test.cpp
     match_log_test.cpp
+    scene_file_test.cpp
+    flood_test.cpp
+    referee_restart_test.cpp
+    ball_model_calibration_test.cpp
   DEPS sim protocol)

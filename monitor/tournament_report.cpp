@@ -1,0 +1,243 @@
+#include "monitor/tournament_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "monitor/tournament_summary.h"
+
+namespace scorpius::cli {
+namespace {
+
+constexpr std::size_t kTableRows = 10;  // per-match rows shown; the rest are in matches.csv
+
+std::string fixed(double v, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string pValue(double p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, p < 0.001 ? "%.2g" : "%.3f", p);
+  return buf;
+}
+
+std::string ciText(const stats::MeanInterval& ci) {
+  return "[" + fixed(ci.low()) + ", " + fixed(ci.high()) + "]";
+}
+
+std::string meanCi(const stats::MeanInterval& ci) {
+  return fixed(ci.mean) + " " + ciText(ci);
+}
+
+const TournamentResults* findRun(const std::vector<TournamentResults>& runs, const std::string& a,
+                                 const std::string& b) {
+  for (const TournamentResults& r : runs) {
+    if (r.setup.teamA == a && r.setup.teamB == b) return &r;
+  }
+  return nullptr;
+}
+
+std::string setupBlock(const TournamentResults& main) {
+  std::ostringstream out;
+  out << "Numbers below: **" << main.matches.size() << " matches** of "
+      << fixed(main.setup.seconds, 0) << " s game time each, seeds " << main.matches.front().seed
+      << ".." << main.matches.back().seed << " (team A on the right for even seeds).\n";
+  return out.str();
+}
+
+std::string table1Block(const TournamentResults& main) {
+  const TournamentResults paper = paperTable1();
+  const TournamentSummary p = summarize(paper);
+  const TournamentSummary s = summarize(main);
+  std::ostringstream out;
+  out << "| Match | Paper: goals A | Paper: goals B | Ours: seed (A's side) | Ours: goals A | "
+         "Ours: goals B |\n|---|---|---|---|---|---|\n";
+  const std::size_t rows =
+      std::max(paper.matches.size(), std::min(main.matches.size(), kTableRows));
+  for (std::size_t i = 0; i < rows; ++i) {
+    out << "| " << i + 1 << " | ";
+    if (i < paper.matches.size()) {
+      out << paper.matches[i].a.goals << " | " << paper.matches[i].b.goals << " | ";
+    } else {
+      out << " |  | ";
+    }
+    if (i < main.matches.size()) {
+      const MatchRecord& m = main.matches[i];
+      out << m.seed << " (" << (m.swapped ? "right" : "left") << ") | " << m.a.goals << " | "
+          << m.b.goals << " |\n";
+    } else {
+      out << " |  |  |\n";
+    }
+  }
+  if (main.matches.size() > rows) {
+    out << "| ... |  |  | " << main.matches.size() - rows << " more in matches.csv |  |  |\n";
+  }
+  out << "| Average | " << fixed(p.goalsFor.mean, 1) << " | " << fixed(p.goalsAgainst.mean, 1)
+      << " | " << s.matches << " matches | " << fixed(s.goalsFor.mean) << " | "
+      << fixed(s.goalsAgainst.mean) << " |\n";
+  out << "| 95% CI | " << ciText(p.goalsFor) << " | " << ciText(p.goalsAgainst) << " |  | "
+      << ciText(s.goalsFor) << " | " << ciText(s.goalsAgainst) << " |\n";
+  return out.str();
+}
+
+std::string summaryBlock(const TournamentResults& main) {
+  const TournamentSummary p = summarize(paperTable1());
+  const TournamentSummary s = summarize(main);
+  auto wdl = [](const TournamentSummary& x) {
+    return std::to_string(x.wins) + " / " + std::to_string(x.draws) + " / " +
+           std::to_string(x.losses);
+  };
+  std::ostringstream out;
+  out << "| Team A against team B | Paper (" << p.matches << " matches) | Ours (" << s.matches
+      << " matches) |\n|---|---|---|\n";
+  out << "| goals for, mean [95% CI] | " << meanCi(p.goalsFor) << " | " << meanCi(s.goalsFor)
+      << " |\n";
+  out << "| goals against | " << meanCi(p.goalsAgainst) << " | " << meanCi(s.goalsAgainst)
+      << " |\n";
+  out << "| goal difference | " << meanCi(p.goalDifference) << " | " << meanCi(s.goalDifference)
+      << " |\n";
+  out << "| won / drawn / lost | " << wdl(p) << " | " << wdl(s) << " |\n";
+  out << "| t-test of the difference: t (dof), p | " << fixed(p.tTest.t) << " (" << p.tTest.dof
+      << "), " << pValue(p.tTest.pTwoSided) << " | " << fixed(s.tTest.t) << " (" << s.tTest.dof
+      << "), " << pValue(s.tTest.pTwoSided) << " |\n";
+  out << "| Wilcoxon signed-rank: W+ / W-, exact p | " << fixed(p.wilcoxon.wPlus, 1) << " / "
+      << fixed(p.wilcoxon.wMinus, 1) << ", " << pValue(p.wilcoxon.pTwoSided) << " | "
+      << fixed(s.wilcoxon.wPlus, 1) << " / " << fixed(s.wilcoxon.wMinus, 1) << ", "
+      << pValue(s.wilcoxon.pTwoSided) << " |\n";
+  return out.str();
+}
+
+std::string passesBlock(const TournamentResults& main) {
+  const TournamentSummary s = summarize(main);
+  std::ostringstream out;
+  out << "| Team | secure: ok / kicked (rate) | normal | risky | shots per match | possession |\n"
+         "|---|---|---|---|---|---|\n";
+  for (const auto& [name, t] : {std::pair{main.setup.teamA, s.a}, {main.setup.teamB, s.b}}) {
+    out << "| " << name;
+    for (std::size_t i = 0; i < kPassTypes; ++i) {
+      const double rate = t.passes[i] == 0 ? 0.0 : 100.0 * t.passesCompleted[i] / t.passes[i];
+      out << " | " << t.passesCompleted[i] << " / " << t.passes[i] << " (" << fixed(rate, 0)
+          << "%)";
+    }
+    out << " | " << fixed(t.meanShots, 1) << " | " << fixed(100.0 * t.meanPossession, 0) << "% |\n";
+  }
+  return out.str();
+}
+
+std::string strategyBlock(const TournamentResults& main) {
+  const TeamSummary a = summarize(main).a;
+  std::ostringstream out;
+  out << "| Ball section (A's own goal line = 1) | share of decisions";
+  for (const char* name : kStrategyNames) out << " | " << name;
+  out << " |\n|---|---|---|---|---|---|\n";
+  for (std::size_t sec = 0; sec < kBallSections; ++sec) {
+    out << "| " << sec + 1 << " | " << fixed(100.0 * a.sectionShare[sec], 0) << "%";
+    for (double share : a.strategyShareBySection[sec])
+      out << " | " << fixed(100.0 * share, 0) << "%";
+    out << " |\n";
+  }
+  out << "| all | 100%";
+  for (double share : a.strategyShare) out << " | " << fixed(100.0 * share, 0) << "%";
+  out << " |\n";
+  return out.str();
+}
+
+std::string ablationCells(const TournamentResults* run) {
+  if (run == nullptr) return " not run |  |  |  |";
+  const TournamentSummary s = summarize(*run);
+  return " " + fixed(s.goalsFor.mean) + " | " + fixed(s.goalsAgainst.mean) + " | " +
+         meanCi(s.goalDifference) + " | " + pValue(s.wilcoxon.pTwoSided) + " |";
+}
+
+std::string ablationBlock(const std::vector<TournamentResults>& runs) {
+  std::vector<std::string> variants;
+  for (const TournamentResults& r : runs) {
+    const std::string& a = r.setup.teamA;
+    if (a.find(':') != std::string::npos &&
+        std::find(variants.begin(), variants.end(), a) == variants.end()) {
+      variants.push_back(a);
+    }
+  }
+  std::ostringstream out;
+  out << "| Team A | vs baseline: GF | GA | difference [95% CI] | Wilcoxon p | vs full team: GF | "
+         "GA | difference [95% CI] | Wilcoxon p |\n|---|---|---|---|---|---|---|---|---|\n";
+  out << "| scorpius (full) |" << ablationCells(findRun(runs, "scorpius", "baseline"))
+      << " - | - | - | - |\n";
+  for (const std::string& v : variants) {
+    out << "| " << v << " |" << ablationCells(findRun(runs, v, "baseline"))
+        << ablationCells(findRun(runs, v, "scorpius")) << "\n";
+  }
+  return out.str();
+}
+
+// Replaces the body of block `name`; the markers stay so the doc can be regenerated.
+Status replaceBlock(std::string& doc, const std::string& name, const std::string& body) {
+  const std::string open = "<!-- results:" + name + " -->";
+  const std::string close = "<!-- /results:" + name + " -->";
+  const auto begin = doc.find(open);
+  const auto end = doc.find(close);
+  if (begin == std::string::npos || end == std::string::npos || end < begin) {
+    return Error{"results doc: missing block '" + open + "' ... '" + close + "'"};
+  }
+  const auto from = begin + open.size();
+  doc.replace(from, end - from, "\n" + body);
+  return Ok{};
+}
+
+}  // namespace
+
+TournamentResults paperTable1() {
+  constexpr std::array<std::array<int, 2>, 5> kGoals = {{{2, 0}, {3, 0}, {3, 1}, {3, 1}, {2, 1}}};
+  TournamentResults r;
+  r.setup = {"paper team A", "paper team B", 600.0};
+  std::uint64_t match = 0;
+  for (const auto& g : kGoals) {
+    MatchRecord m;
+    m.seed = ++match;
+    m.a.goals = g[0];
+    m.b.goals = g[1];
+    r.matches.push_back(m);
+  }
+  return r;
+}
+
+Result<std::string> goalMatchArgs(const TournamentResults& main) {
+  for (bool teamA : {true, false}) {
+    for (const MatchRecord& m : main.matches) {
+      const TeamRecord& scorer = teamA ? m.a : m.b;
+      if (scorer.goalTimes_s.empty()) continue;
+      const double t = scorer.goalTimes_s.front();
+      const std::string& left = m.swapped ? main.setup.teamB : main.setup.teamA;
+      const std::string& right = m.swapped ? main.setup.teamA : main.setup.teamB;
+      return "--seed " + std::to_string(m.seed) + " --left " + left + " --right " + right +
+             " --at " + fixed(t, 2);
+    }
+  }
+  return Error{"tournament-report: no goal in " + std::to_string(main.matches.size()) + " matches"};
+}
+
+Result<std::string> fillResultsDoc(std::string_view doc,
+                                   const std::vector<TournamentResults>& runs) {
+  const TournamentResults* main = findRun(runs, "scorpius", "baseline");
+  if (main == nullptr || main->matches.empty()) {
+    return Error{"tournament-report: no run of scorpius (team A) against baseline (team B)"};
+  }
+  std::string out(doc);
+  const std::vector<std::pair<std::string, std::function<std::string()>>> blocks = {
+      {"setup", [&] { return setupBlock(*main); }},
+      {"table1", [&] { return table1Block(*main); }},
+      {"summary", [&] { return summaryBlock(*main); }},
+      {"passes", [&] { return passesBlock(*main); }},
+      {"strategy", [&] { return strategyBlock(*main); }},
+      {"ablation", [&] { return ablationBlock(runs); }}};
+  for (const auto& [name, body] : blocks) {
+    if (Status s = replaceBlock(out, name, body()); !s) return s.error();
+  }
+  return out;
+}
+
+}  // namespace scorpius::cli

@@ -1,0 +1,151 @@
+// results_figures RUN_DIR OUT_DIR: the bar charts of docs/results.md from a tournament run's
+// matches.json (scorpius against baseline), drawn with the plotter of the fuzzy figures:
+//   results_strategy_sections.png  team A's strategy share in each ball section (stacked bars)
+//   results_pass_types.png         passes kicked and completed per type and team, with rates
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "chart.h"
+#include "monitor/tournament_summary.h"
+#include "png_canvas.h"
+
+namespace scorpius::cli {
+namespace {
+
+using agent::plot::Chart;
+using agent::plot::ChartFrame;
+using agent::plot::PngCanvas;
+using agent::plot::Rgb;
+
+constexpr Rgb kWhite{255, 255, 255};
+constexpr Rgb kInk{40, 40, 40};
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+// Fills a bar between data coordinates (x0, y0) and (x1, y1).
+void bar(PngCanvas& canvas, const Chart& chart, double x0, double y0, double x1, double y1,
+         Rgb colour) {
+  canvas.fillRect(static_cast<int>(chart.px(x0)), static_cast<int>(chart.py(y1)),
+                  static_cast<int>(chart.px(x1)), static_cast<int>(chart.py(y0)), colour);
+}
+
+std::string percent(double share) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * share);
+  return buf;
+}
+
+Status strategyFigure(const TournamentResults& run, const std::string& path) {
+  const TeamSummary a = summarize(run).a;
+  ChartFrame f;
+  f.xmin = 0;
+  f.xmax = kBallSections;
+  f.xtick = 1;
+  f.ymin = 0;
+  f.ymax = 1;
+  f.ytick = 0.1;
+  f.title = "Strategy time share per ball section: " + run.setup.teamA + ", " +
+            std::to_string(run.matches.size()) + " matches";
+  f.xlabel = "ball section along the field: 1 = own goal line .. 5 = opponent's goal line";
+  f.ylabel = "share of player decisions";
+  PngCanvas canvas(f.left_px + f.width_px + 200, f.top_px + f.height_px + 60, kWhite, kFont);
+  Chart chart(canvas, f);
+  chart.axes();
+  std::vector<agent::plot::LegendItem> legend;
+  for (int k = kStrategies - 1; k >= 0; --k) {
+    legend.push_back({kStrategyNames[static_cast<std::size_t>(k)], agent::plot::seriesColour(k)});
+  }
+  for (std::size_t sec = 0; sec < kBallSections; ++sec) {
+    double y = 0.0;
+    for (std::size_t k = 0; k < kStrategies; ++k) {
+      const double h = a.strategyShareBySection[sec][k];
+      if (h > 0.0) {
+        bar(canvas, chart, sec + 0.15, y, sec + 0.85, y + h,
+            agent::plot::seriesColour(static_cast<int>(k)));
+      }
+      y += h;
+    }
+    canvas.text(static_cast<int>(chart.px(sec + 0.3)), f.top_px - 6,
+                percent(a.sectionShare[sec]) + " of time", 12, kInk);
+  }
+  chart.legend(legend);
+  return canvas.writePng(path);
+}
+
+Status passFigure(const TournamentResults& run, const std::string& path) {
+  const TournamentSummary s = summarize(run);
+  int most = 1;
+  for (const TeamSummary* t : {&s.a, &s.b}) {
+    for (int n : t->passes) most = std::max(most, n);
+  }
+  ChartFrame f;
+  f.xmin = 0;
+  f.xmax = kPassTypes;
+  f.xtick = 1;
+  f.ymin = 0;
+  f.ytick = std::max(1, most / 10 + 1);
+  f.ymax = f.ytick * std::ceil(1.15 * most / f.ytick);
+  f.title = "Passes by type (secure | normal | risky): kicked (light) and completed (dark)";
+  f.xlabel = "pass type; bars: " + run.setup.teamA + " left, " + run.setup.teamB + " right";
+  f.ylabel = "passes over " + std::to_string(run.matches.size()) + " matches";
+  PngCanvas canvas(f.left_px + f.width_px + 240, f.top_px + f.height_px + 60, kWhite, kFont);
+  Chart chart(canvas, f);
+  chart.axes();
+  const std::array<Rgb, 2> dark = {agent::plot::seriesColour(0), agent::plot::seriesColour(1)};
+  const std::array<Rgb, 2> light = {Rgb{170, 200, 235}, Rgb{245, 200, 150}};
+  for (std::size_t i = 0; i < kPassTypes; ++i) {
+    for (std::size_t team = 0; team < 2; ++team) {
+      const TeamSummary& t = team == 0 ? s.a : s.b;
+      const double x0 = i + 0.1 + 0.4 * team;
+      bar(canvas, chart, x0, 0, x0 + 0.35, t.passes[i], light[team]);
+      bar(canvas, chart, x0, 0, x0 + 0.35, t.passesCompleted[i], dark[team]);
+      const std::string rate =
+          t.passes[i] == 0 ? "-" : percent(1.0 * t.passesCompleted[i] / t.passes[i]);
+      canvas.text(static_cast<int>(chart.px(x0 + 0.05)),
+                  static_cast<int>(chart.py(t.passes[i])) - 4, rate, 12, kInk);
+    }
+  }
+  chart.legend({{run.setup.teamA + " completed", dark[0]},
+                {run.setup.teamA + " kicked", light[0]},
+                {run.setup.teamB + " completed", dark[1]},
+                {run.setup.teamB + " kicked", light[1]}});
+  return canvas.writePng(path);
+}
+
+int run(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: results_figures RUN_DIR OUT_DIR\n");
+    return 2;
+  }
+  const std::string file = std::string(argv[1]) + "/matches.json";
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto results = parseResultsJson(text.str(), file);
+  if (!results || results->matches.empty()) {
+    std::fprintf(stderr, "results_figures: %s\n",
+                 results ? (file + ": no matches").c_str() : results.error().message.c_str());
+    return 1;
+  }
+  const std::string out = argv[2];
+  for (const Status& s : {strategyFigure(*results, out + "/results_strategy_sections.png"),
+                          passFigure(*results, out + "/results_pass_types.png")}) {
+    if (!s) {
+      std::fprintf(stderr, "results_figures: %s\n", s.error().message.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace scorpius::cli
+
+int main(int argc, char** argv) {
+  return scorpius::cli::run(argc, argv);
+}

@@ -1,0 +1,218 @@
+// Tournaments as a user runs them: the real binary plays short seeded matches on two threads,
+// writes matches.json / matches.csv / summary.json, and split runs merge to the same bytes.
+// Records are per team: in side-swapped matches team A's numbers are the right side's.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "monitor/embedded_match.h"
+#include "monitor/sim_setup.h"
+#include "monitor/tournament_play.h"
+#include "monitor/tournament_report.h"
+#include "monitor/tournament_summary.h"
+#include "test_helpers.h"
+
+namespace scorpius::cli {
+namespace {
+
+constexpr const char* kSeconds = "5";  // game seconds per test match (kick-off included)
+
+struct CliRun {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun runScorpius(const std::string& args) {
+  const std::string cmd = std::string(SCORPIUS_EXE) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CliRun tournament(const std::string& seeds, const std::string& jobs,
+                  const std::filesystem::path& out) {
+  return runScorpius("tournament --seeds " + seeds + " --seconds " + kSeconds + " --jobs " + jobs +
+                     " --out " + out.string());
+}
+
+TEST(Tournament, SeedListsParseAndBadItemsAreNamed) {
+  EXPECT_EQ(parseSeedList("1..3,7").value(), (std::vector<std::uint64_t>{1, 2, 3, 7}));
+  EXPECT_EQ(parseSeedList("42").value(), (std::vector<std::uint64_t>{42}));
+  for (const char* bad : {"5..3", "1,1", "2..x", "", "3,2"}) {
+    const auto r = parseSeedList(bad);
+    ASSERT_FALSE(r) << bad;
+    EXPECT_NE(r.error().message.find("--seeds"), std::string::npos) << r.error().message;
+  }
+  EXPECT_TRUE(swappedForSeed(2));
+  EXPECT_FALSE(swappedForSeed(1));
+}
+
+TEST(Tournament, TwoProcessesAndSplitRunsWriteTheSameFiles) {
+  const auto dir = test::scratchDir("tournament-split");
+  const CliRun both = tournament("1..2", "2", dir / "both");
+  ASSERT_EQ(both.exitCode, 0) << both.output;
+  EXPECT_NE(both.output.find("scorpius vs baseline, 2 matches"), std::string::npos) << both.output;
+  ASSERT_EQ(tournament("1", "1", dir / "one").exitCode, 0);
+  ASSERT_EQ(tournament("2", "1", dir / "two").exitCode, 0);
+  const CliRun merge =
+      runScorpius("tournament-merge " + (dir / "two").string() + " " +
+                  (dir / "one" / "matches.json").string() + " --out " + (dir / "merged").string());
+  ASSERT_EQ(merge.exitCode, 0) << merge.output;
+  for (const char* file : {"matches.json", "matches.csv", "summary.json"}) {
+    const std::string single = readFile(dir / "both" / file);
+    EXPECT_FALSE(single.empty()) << file;
+    EXPECT_EQ(single, readFile(dir / "merged" / file)) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "both" / ".matches"));  // the children's folder
+  // The CSV: a header, then seed 1 with team A on the left and seed 2 with team A on the right.
+  std::istringstream csv(readFile(dir / "both" / "matches.csv"));
+  std::string header, first, second, extra;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_FALSE(std::getline(csv, extra));
+  EXPECT_EQ(header.rfind("seed,team_a_side,a_goals,a_shots,a_kicks,a_passes_secure,", 0), 0U);
+  EXPECT_EQ(first.rfind("1,left,", 0), 0U) << first;
+  EXPECT_EQ(second.rfind("2,right,", 0), 0U) << second;
+  const auto summary = nlohmann::json::parse(readFile(dir / "both" / "summary.json"));
+  EXPECT_EQ(summary["matches"], 2);
+  EXPECT_EQ(summary["seeds"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(summary["wins"].get<int>() + summary["draws"].get<int>() + summary["losses"].get<int>(),
+            2);
+}
+
+// Team A (scorpius) plays right for seed 2: its record must be the right side's MatchStats.
+TEST(Tournament, ASwappedMatchIsReportedPerTeam) {
+  TournamentPlan plan;
+  plan.setup = {"scorpius", "baseline", 5.0};
+  plan.params = simParamsFor("").value();
+  plan.assetDir = SCORPIUS_ASSET_DIR;
+  const auto record = playTournamentMatch(plan, 2);
+  ASSERT_TRUE(record) << record.error().message;
+  EXPECT_TRUE(record->swapped);
+
+  MatchConfig c;
+  c.params = plan.params;
+  c.seed = 2;
+  c.seconds = 5.0;
+  c.left = agent::baselineTeam("Baseline", SCORPIUS_ASSET_DIR);
+  c.right = agent::scorpiusTeam("Scorpius", SCORPIUS_ASSET_DIR);
+  auto match = EmbeddedMatch::create(c);
+  ASSERT_TRUE(match) << match.error().message;
+  while (!(*match)->finished()) ASSERT_TRUE((*match)->step());
+  const TeamStats& right = (*match)->stats().team(Side::Right);
+  const TeamStats& left = (*match)->stats().team(Side::Left);
+  EXPECT_EQ(record->a.kicks, right.kicks);
+  EXPECT_EQ(record->b.kicks, left.kicks);
+  EXPECT_EQ(record->a.possessionCycles, right.possessionCycles);
+  EXPECT_EQ(record->b.possessionCycles, left.possessionCycles);
+  EXPECT_EQ(record->a.passes, right.passes);
+  // Our per-section counts add up to MatchStats' strategy totals for the same team.
+  for (std::size_t k = 0; k < kStrategies; ++k) {
+    std::uint64_t a = 0, b = 0;
+    for (const auto& sec : record->a.strategyBySection) a += sec[k];
+    for (const auto& sec : record->b.strategyBySection) b += sec[k];
+    EXPECT_EQ(a, right.strategyDecisions[k]) << kStrategyNames[k];
+    EXPECT_EQ(b, left.strategyDecisions[k]) << kStrategyNames[k];
+    // The baseline is the paper's previous version: Careful for ever.
+    if (k != 1) {
+      EXPECT_EQ(b, 0U) << kStrategyNames[k];
+    }
+  }
+  EXPECT_GT(right.strategyDecisions[1] + right.strategyDecisions[2], 0U);
+}
+
+TEST(Tournament, BadInputFailsWithOneLineAndNoFiles) {
+  const auto dir = test::scratchDir("tournament-bad");
+  CliRun r =
+      runScorpius("tournament --seeds 1 --left scorpius:-nothing --out " + (dir / "x").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("--left: unknown part 'nothing'"), std::string::npos) << r.output;
+  r = runScorpius("tournament --seeds 3..1 --out " + (dir / "x").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("'3..1': range runs backwards"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+  std::ofstream(dir / "broken.json") << "{\"format\": \"scorpius-tournament 1\", \"matches\": [";
+  r = runScorpius("tournament-merge " + (dir / "broken.json").string() + " --out " +
+                  (dir / "m").string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("broken.json: not valid JSON"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m"));
+}
+
+TEST(Tournament, ResultFilesNameTheBadMatchAndMergeRefusesMixedRuns) {
+  const std::string text =
+      R"({"format": "scorpius-tournament 1", "team_a": "scorpius", "team_b": "baseline",
+          "seconds": 600, "matches": [{"swapped": false}]})";
+  const auto r = parseResultsJson(text, "run7/matches.json");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message.rfind("run7/matches.json: match 1: ", 0), 0U) << r.error().message;
+  EXPECT_NE(r.error().message.find("'seed'"), std::string::npos) << r.error().message;
+  TournamentResults x = paperTable1();
+  TournamentResults y = paperTable1();
+  EXPECT_NE(mergeResults({x, y}).error().message.find("seed 1 is in more than one file"),
+            std::string::npos);
+  y.setup.seconds = 300.0;
+  for (MatchRecord& m : y.matches) m.seed += 10;
+  EXPECT_FALSE(mergeResults({x, y}));
+}
+
+TournamentResults asRun(TournamentResults r, const std::string& a, const std::string& b) {
+  r.setup.teamA = a;
+  r.setup.teamB = b;
+  return r;
+}
+
+TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
+  std::string doc = "# Results\n";
+  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation"}) {
+    doc += std::string("<!-- results:") + b + " -->\nold\n<!-- /results:" + b + " -->\n";
+  }
+  const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
+  const TournamentResults variant = asRun(paperTable1(), "scorpius:-strategy", "baseline");
+  const auto filled = fillResultsDoc(doc, {main, variant});
+  ASSERT_TRUE(filled) << filled.error().message;
+  EXPECT_EQ(filled->find("old"), std::string::npos);
+  EXPECT_NE(filled->find("| 1 | 2 | 0 | 1 (left) | 2 | 0 |"), std::string::npos) << *filled;
+  EXPECT_NE(filled->find("| Average | 2.6 | 0.6 | 5 matches | 2.60 | 0.60 |"), std::string::npos);
+  EXPECT_NE(filled->find("| scorpius:-strategy | 2.60 | 0.60 | 2.00 [1.12, 2.88] | 0.062 |"
+                         " not run |"),
+            std::string::npos)
+      << *filled;
+  // Filling again gives the same doc: the markers stay.
+  EXPECT_EQ(fillResultsDoc(*filled, {main, variant}).value(), *filled);
+  const auto missing = fillResultsDoc("# no blocks\n", {main});
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("<!-- results:setup -->"), std::string::npos);
+  EXPECT_FALSE(fillResultsDoc(doc, {variant}));  // no scorpius-vs-baseline run
+}
+
+TEST(TournamentReport, TheGoalFrameReplaysTeamAsFirstGoalOnItsSide) {
+  TournamentResults run = asRun(paperTable1(), "scorpius", "baseline");
+  EXPECT_FALSE(goalMatchArgs(run));  // the paper's table has no goal times
+  run.matches[1].seed = 4;           // even: team A on the right
+  run.matches[1].swapped = true;
+  run.matches[1].b.goalTimes_s = {12.0};
+  EXPECT_EQ(goalMatchArgs(run).value(), "--seed 4 --left baseline --right scorpius --at 12.00");
+  run.matches[1].a.goalTimes_s = {250.5};
+  EXPECT_EQ(goalMatchArgs(run).value(), "--seed 4 --left baseline --right scorpius --at 250.50");
+}
+
+}  // namespace
+}  // namespace scorpius::cli
