@@ -16,7 +16,9 @@
 // fuzzylite 6.0 leaks the partly built expression when Antecedent::load throws on a rule with
 // an unknown term (its importer and our re-parse both hit this on the broken copies below).
 // The leak is inside the library and only on that error path; LeakSanitizer reads this hook.
-extern "C" const char* __lsan_default_suppressions() { return "leak:fl::Antecedent::load\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:fl::Antecedent::load\n";
+}
 
 namespace scorpius::agent {
 namespace {

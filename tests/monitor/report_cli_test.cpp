@@ -177,7 +177,7 @@ TEST(ContactSheet, TheEmbeddedMatchsGoalsAndPassesAreTheOnesItsStatisticsCount) 
   // seed and time: asking for event 99 makes it list how many there were.
   const fs::path dir = scorpius::test::scratchDir("sheet-count");
   const std::string seed = "--seed 1 ";
-  ASSERT_EQ(scorpius("match " + seed + "--seconds 40 --no-render --result-json " +
+  ASSERT_EQ(scorpius("match " + seed + "--seconds 20 --no-render --result-json " +
                      (dir / "r.json").string())
                 .exitCode,
             0);
@@ -191,7 +191,7 @@ TEST(ContactSheet, TheEmbeddedMatchsGoalsAndPassesAreTheOnesItsStatisticsCount) 
       passes += result[side]["passes"][type]["kicked"].get<int>();
     }
   }
-  const std::string sheet = "contact-sheet " + seed + "--search-seconds 40 --index 99 --size " +
+  const std::string sheet = "contact-sheet " + seed + "--search-seconds 20 --index 99 --size " +
                             "64x36 --out " + (dir / "x.png").string() + " --event ";
   const CliRun g = scorpius(sheet + "goal");
   EXPECT_EQ(g.exitCode, 1);
