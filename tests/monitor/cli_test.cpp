@@ -10,22 +10,8 @@
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun runScorpius(const std::string& args) {
-  const std::string cmd = std::string(SCORPIUS_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using scorpius::test::CliRun;
+using scorpius::test::runScorpius;
 
 std::string log() {
   return scorpius::test::fixture("rcssserver3d-sparkmonitor-sample.log");

@@ -19,24 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 using scorpius::render::Image;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
+using scorpius::test::CliRun;
 
 CliRun run(const std::string& command) {
-  CliRun r;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return scorpius::test::runShell(command);
 }
-
 CliRun scorpius(const std::string& args) {
-  return run(std::string(SCORPIUS_EXE) + " " + args);
+  return scorpius::test::runScorpius(args);
 }
 
 std::string capture() {

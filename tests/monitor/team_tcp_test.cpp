@@ -235,22 +235,9 @@ class ServeProcess {
   int agentPort_ = 0;
 };
 
-struct CliRun {
-  int code = -1;
-  std::string output;
-};
-
+using scorpius::test::CliRun;
 CliRun scorpius(const std::string& args) {
-  const std::string cmd = std::string(SCORPIUS_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return scorpius::test::runScorpius(args);
 }
 
 nlohmann::json readJson(const std::filesystem::path& p) {
@@ -265,10 +252,10 @@ TEST(MatchConnect, OverTcpToServeItIsTheEmbeddedMatchOfTheSameSeed) {
   const std::string common = " --seed 11 --seconds 6 --left scorpius --right baseline";
   const CliRun tcp = scorpius("match --connect 127.0.0.1:" + std::to_string(serve.agentPort()) +
                               common + " --result-json " + (dir / "tcp.json").string());
-  ASSERT_EQ(tcp.code, 0) << tcp.output;
+  ASSERT_EQ(tcp.exitCode, 0) << tcp.output;
   const CliRun local =
       scorpius("match --no-render" + common + " --result-json " + (dir / "local.json").string());
-  ASSERT_EQ(local.code, 0) << local.output;
+  ASSERT_EQ(local.exitCode, 0) << local.output;
   const auto a = readJson(dir / "tcp.json"), b = readJson(dir / "local.json");
   ASSERT_FALSE(a.is_discarded());
   ASSERT_FALSE(b.is_discarded());
@@ -317,7 +304,7 @@ TEST(TeamCommand, PlaysAgainstServeAndSendsTracesOverUdpAndToAFile) {
   got.insert(got.end(), polled->begin(), polled->end());
   ASSERT_TRUE(roboviz.poll());
   const CliRun r = run.get();
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("3 players on 127.0.0.1:"), std::string::npos) << r.output;
   ASSERT_FALSE(got.empty());
   EXPECT_EQ(traces.counters().dropped, 0u);
@@ -343,7 +330,7 @@ TEST(TeamCommand, NoServerIsOneLineNamingItAndExitOne) {
     closedPort = gone.port;
   }
   const CliRun r = scorpius("team --port " + std::to_string(closedPort) + " --connect-timeout 1");
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("127.0.0.1:" + std::to_string(closedPort)), std::string::npos)
       << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);

@@ -1,6 +1,10 @@
 #include "test_helpers.h"
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <fstream>
 
 namespace scorpius::test {
@@ -43,6 +47,22 @@ std::vector<std::filesystem::path> temporaryFiles(const std::filesystem::path& d
     if (!done) files.push_back(e.path());
   }
   return files;
+}
+
+CliRun runShell(const std::string& command) {
+  CliRun r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+CliRun runScorpius(const std::string& args) {
+  return runShell(std::string(SCORPIUS_EXE) + " " + args);
 }
 
 }  // namespace scorpius::test
