@@ -49,7 +49,11 @@ TEST(Gateway, InProcessHandshakeAndPerceptors) {
 }
 
 TEST(Gateway, TcpAgentJoinsPlaysAndIsDroppedForJunk) {
-  MatchServer server(defaultSimParams(), 2, quietConfig(2000ms));
+  // The server loop spins through empty cycles until the agent has joined, so the kick-off wait
+  // may already be over when it inits; an automatic kick-off would then refuse its beam.
+  SimParams params = defaultSimParams();
+  params.profile.referee.autoKickOff = false;
+  MatchServer server(params, 2, quietConfig(2000ms));
   ASSERT_TRUE(server.listen("127.0.0.1", 0).ok());
   std::atomic<bool> stop{false};
   std::thread loop([&] {
@@ -72,6 +76,8 @@ TEST(Gateway, TcpAgentJoinsPlaysAndIsDroppedForJunk) {
     ASSERT_TRUE(msg.has_value()) << i;
     auto p = protocol::parsePercept(*msg);
     ASSERT_TRUE(p.ok()) << p.error().message;
+    ASSERT_TRUE(p->gameState.has_value()) << i;
+    EXPECT_EQ(p->gameState->playMode, PlayMode::BeforeKickOff) << i;
     if (p->vision && p->vision->myPos_m) {
       // Percepts already in flight when the beam was sent still show the init spot: the beam
       // shows from the first See near x = -6 on (as on the real server, two messages later).
