@@ -42,3 +42,5 @@ target_sources(monitor PRIVATE tcp_agent_port.cpp handshake_port.cpp trace_sende
 # Tournaments: seeded matches in parallel, statistics, merge and the results report.
 target_sources(monitor PRIVATE statistics.cpp tournament_record.cpp tournament_play.cpp
   tournament_summary.cpp tournament_report.cpp tournament_processes.cpp cmd_tournament.cpp)
+# The RoboViz sender's datagram rate limit (whole frames).
+target_sources(monitor PRIVATE send_budget.cpp)

@@ -34,6 +34,7 @@ struct MatchArgs {
   std::string traces;
   std::string connect;  // HOST:PORT of a running server; empty: the embedded match
   std::string roboviz;  // HOST:PORT to send our agents' overlays to (RoboViz protocol)
+  double robovizRate = kDefaultRoboVizSendRate;  // datagrams per second; 0: no limit
   bool noRender = false;
   RenderCliArgs render;
   OverlayCliArgs overlays;
@@ -63,6 +64,7 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
     if (!to) return to.error();
     c.roboviz = std::move(to).value();
   }
+  c.robovizLimit.datagramsPerSecond = args.robovizRate;
   if (!args.connect.empty()) return c;  // the server writes the log
   if (c.logPath.empty() && !args.render.out.empty()) {
     c.logPath = (std::filesystem::path(args.render.out) / "sparkmonitor.log").string();
@@ -91,6 +93,7 @@ int finishMatch(EmbeddedMatch& match, const MatchArgs& args) {
     return 1;
   }
   printMatchSummary(match, args.seed, std::cout);
+  if (match.roboviz() != nullptr) std::cout << roboVizSummary(*match.roboviz());
   if (!args.resultJson.empty()) {
     const std::string json = matchResultJson(match, args.seed);
     const std::vector<std::uint8_t> bytes(json.begin(), json.end());
@@ -240,6 +243,11 @@ void addMatchCommand(CLI::App& app, ExitCode& exit) {
   cmd->add_option("--roboviz", args->roboviz,
                   "Send our agents' overlays in the RoboViz drawing protocol (HOST:PORT, "
                   "RoboViz listens on 32769)");
+  cmd->add_option("--roboviz-rate", args->robovizRate,
+                  "Most RoboViz datagrams sent per second; whole player frames over it are "
+                  "dropped and counted (0 = no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   args->render.every = 10;  // 0.2 s of game time per frame, the log recorder's step
   addRenderOptions(*cmd, args->render, false);
   addOverlayOptions(*cmd, args->overlays);

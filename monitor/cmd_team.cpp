@@ -3,6 +3,7 @@
 // UDP (--traces-port), to a file (--traces) and as RoboViz drawings (--roboviz).
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +15,7 @@
 #include "monitor/tcp_agent_port.h"
 #include "monitor/team_outputs.h"
 #include "monitor/team_spec.h"
+#include "sim/server_profile.h"
 
 namespace scorpius::cli {
 namespace {
@@ -31,11 +33,13 @@ struct TeamArgs {
   std::string tracesHost = "127.0.0.1";
   std::string traces;
   std::string roboviz;
+  double robovizRate = kDefaultRoboVizSendRate;
   double seconds = 0.0;
   double connectTimeout_s = 5.0;
   double silence_s = 10.0;
   std::string assets;
   std::string scene;
+  std::string profile;
 };
 
 std::chrono::milliseconds millis(double seconds) {
@@ -51,10 +55,22 @@ Result<TeamOutputOptions> outputOptions(const TeamArgs& args) {
     if (!to) return to.error();
     o.roboviz = std::move(to).value();
   }
+  o.robovizLimit.datagramsPerSecond = args.robovizRate;
   return o;
 }
 
-Result<std::unique_ptr<agent::Team>> connectTeam(const TeamArgs& args) {
+// --profile: the server we join (assets/profiles/*.json). Its body scene, resolved against the
+// asset folder and made absolute (a stock rcssserver3d opens the path itself), is the scene
+// the agents ask for unless --scene names one.
+Result<std::string> sceneFor(const TeamArgs& args, const std::string& assets) {
+  if (args.profile.empty()) return args.scene;
+  auto profile = sim::loadServerProfile(args.profile);
+  if (!profile) return Error{"--profile: " + profile.error().message};
+  if (!args.scene.empty()) return args.scene;
+  return std::filesystem::absolute(std::filesystem::path(assets) / profile->body.scene).string();
+}
+
+Result<std::unique_ptr<agent::Team>> connectTeam(const TeamArgs& args, const std::string& scene) {
   auto config = parseTeamSpec(args.team, args.assets.empty() ? defaultAssetDir() : args.assets);
   if (!config) return Error{"--team: " + config.error().message};
   if (!args.name.empty()) config->name = args.name;
@@ -63,9 +79,9 @@ Result<std::unique_ptr<agent::Team>> connectTeam(const TeamArgs& args) {
   const std::size_t count = args.unum > 0 ? 1 : static_cast<std::size_t>(args.players);
   auto ports = connectAgentPorts(server, count, millis(args.connectTimeout_s));
   if (!ports) return ports.error();
-  if (args.unum > 0 || !args.scene.empty()) {
+  if (args.unum > 0 || !scene.empty()) {
     for (auto& p : *ports) {
-      p = std::make_unique<HandshakePort>(std::move(p), HandshakeRewrite{args.scene, args.unum});
+      p = std::make_unique<HandshakePort>(std::move(p), HandshakeRewrite{scene, args.unum});
     }
   }
   return agent::Team::create(std::move(config).value(), std::move(ports).value());
@@ -145,7 +161,12 @@ int runTeam(const TeamArgs& args) {
     std::cerr << "scorpius team: " << out.error().message << "\n";
     return 2;
   }
-  auto team = connectTeam(args);
+  auto scene = sceneFor(args, args.assets.empty() ? defaultAssetDir() : args.assets);
+  if (!scene) {
+    std::cerr << "scorpius team: " << scene.error().message << "\n";
+    return 2;
+  }
+  auto team = connectTeam(args, *scene);
   if (!team) {
     std::cerr << "scorpius team: " << team.error().message << "\n";
     return 1;
@@ -189,6 +210,11 @@ void addTeamCommand(CLI::App& app, ExitCode& exit) {
                   "Write the decision traces here (every 10 cycles), for replay --traces");
   cmd->add_option("--roboviz", args->roboviz,
                   "Send the overlays in the RoboViz drawing protocol to HOST:PORT (32769)");
+  cmd->add_option("--roboviz-rate", args->robovizRate,
+                  "Most RoboViz datagrams sent per second; whole player frames over it are "
+                  "dropped and counted (0 = no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--seconds", args->seconds, "Stop after this much game time (0: play on)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--connect-timeout", args->connectTimeout_s, "Seconds to wait for a connect")
@@ -200,6 +226,9 @@ void addTeamCommand(CLI::App& app, ExitCode& exit) {
   cmd->add_option("--scene", args->scene,
                   "Body scene to ask for; a stock rcssserver3d needs the absolute path of "
                   "assets/scenes/sphere-agent.rsg (default: the embedded server's sphere)");
+  cmd->add_option("--profile", args->profile,
+                  "Server profile JSON of the server joined (assets/profiles/); its body scene "
+                  "is the default --scene");
   cmd->add_option("--assets", args->assets, "Asset folder (params/, formations/, fuzzy/)");
   cmd->callback([args, &exit] { exit.value = runTeam(*args); });
 }

@@ -1,5 +1,6 @@
 #include "monitor/connected_match.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -63,6 +64,7 @@ Result<std::unique_ptr<ConnectedMatch>> ConnectedMatch::create(const MatchConfig
   TeamOutputOptions out;
   out.traceFile = config.tracePath;
   out.roboviz = config.roboviz;
+  out.robovizLimit = config.robovizLimit;
   out.fileEveryCycles = config.traceEveryCycles;
   auto outputs = TeamOutputs::open(out);
   if (!outputs) return outputs.error();
@@ -99,28 +101,29 @@ Status ConnectedMatch::connectAll(std::vector<TcpAgentPort*>& ports) {
   for (TcpAgentPort* p : ports) {
     if (Status s = p->flushQueued(); !s) return s;
   }
+  ports_ = ports;
   return Ok{};
 }
 
-std::int64_t ConnectedMatch::leastCycle() const {
-  std::int64_t least = left_->worldOf(0).cycle;
-  for (const agent::Team* t : {left_.get(), right_.get()}) {
-    for (std::size_t i = 0; i < t->size(); ++i) least = std::min(least, t->worldOf(i).cycle);
-  }
-  return least;
+std::size_t ConnectedMatch::waitingPlayers() const {
+  return static_cast<std::size_t>(std::count_if(
+      ports_.begin(), ports_.end(), [](const TcpAgentPort* p) { return !p->allowanceUsed(); }));
 }
 
+// Every player gets exactly one more perceptor message, as in one embedded cycle. The gate
+// (TcpAgentPort::allowMessages) holds back the next cycle's message of a player whose server
+// cycle has already moved on, so every trace counted in record() is of the same cycle.
 Status ConnectedMatch::step() {
   if (finished_) return Ok{};
-  const std::int64_t target = leastCycle() + 1;
+  for (TcpAgentPort* p : ports_) p->allowMessages(1);
   auto lastProgress = Clock::now();
-  std::int64_t seen = target - 1;
-  while (leastCycle() < target) {
+  std::size_t waiting = waitingPlayers();
+  while (waiting > 0) {
     if (Status s = left_->step(); !s) return s;
     if (Status s = right_->step(); !s) return s;
-    const std::int64_t now = leastCycle();
-    if (now != seen) {
-      seen = now;
+    const std::size_t now = waitingPlayers();
+    if (now != waiting) {
+      waiting = now;
       lastProgress = Clock::now();
     } else if (Clock::now() - lastProgress > options_.silence) {
       return Error{options_.server.str() + ": no percept for " +
@@ -144,8 +147,10 @@ Status ConnectedMatch::record() {
   if (finished_) return Ok{};
   countStrategies(left_->traces(), leftStats_);
   countStrategies(right_->traces(), rightStats_);
-  if (Status s = outputs_->publish(left_->traces(), w.cycle); !s) return s;
-  return outputs_->publish(right_->traces(), w.cycle);
+  // The trace file pairs log record C with the decisions that drive server cycle C, as the
+  // embedded match does: those were taken on the percept of cycle C - 1 (w.cycle).
+  if (Status s = outputs_->publish(left_->traces(), w.cycle + 1); !s) return s;
+  return outputs_->publish(right_->traces(), w.cycle + 1);
 }
 
 double ConnectedMatch::gameTime_s() const {

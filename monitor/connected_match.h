@@ -8,10 +8,15 @@
 //    in the same cycle;
 //  * serve keeps its clock at cycle 0 until the first agent arrives;
 //  * in sync mode the server steps only when every agent has answered, and each step() here
-//    returns only when every player has answered one more percept, which is exactly the
-//    embedded match's left.step(); right.step(); runCycle() rhythm.
+//    hands every player exactly one more perceptor message (TcpAgentPort::allowMessages holds
+//    back a message of the next cycle that a fast server sent while the team was still
+//    stepping), which is exactly the embedded match's left.step(); right.step(); runCycle()
+//    rhythm.
 // What a client can know is reported: score, game time, cycles and the strategy shares (from
-// our own traces); kicks, passes and possession are server events and are not on the wire.
+// our own traces), equal to the embedded match's to the last bit, and the trace file, equal
+// byte for byte. Kicks, shots, passes and possession are counted from server events (touches,
+// the last touch) that are not on the agent wire; `serve --log` records the match, and its log
+// starts with the embedded match's log byte for byte (tests/monitor/team_tcp_test.cpp).
 
 #include <chrono>
 #include <iosfwd>
@@ -53,13 +58,14 @@ class ConnectedMatch {
   ConnectedMatch(const MatchConfig& config, const ConnectOptions& options)
       : config_(config), options_(options) {}
   Status connectAll(std::vector<class TcpAgentPort*>& ports);
-  [[nodiscard]] std::int64_t leastCycle() const;
+  [[nodiscard]] std::size_t waitingPlayers() const;
   Status record();
 
   MatchConfig config_;
   ConnectOptions options_;
   std::unique_ptr<agent::Team> left_;
   std::unique_ptr<agent::Team> right_;
+  std::vector<class TcpAgentPort*> ports_;  // owned by the teams, in connection order
   std::optional<TeamOutputs> outputs_;
   TeamStats leftStats_;
   TeamStats rightStats_;

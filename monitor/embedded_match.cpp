@@ -42,7 +42,7 @@ Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& 
     m->traceFile_.emplace(std::move(traces).value());
   }
   if (config.roboviz) {
-    auto emitter = RoboVizEmitter::open(*config.roboviz);
+    auto emitter = RoboVizEmitter::open(*config.roboviz, config.robovizLimit);
     if (!emitter) return emitter.error();
     m->roboviz_.emplace(std::move(emitter).value());
   }

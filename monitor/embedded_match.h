@@ -31,6 +31,7 @@ struct MatchConfig {
   std::string tracePath;      // decision traces to write (replay --traces); empty: none
   int traceEveryCycles = 10;  // the log recorder's step, so traces line up with log records
   std::optional<Endpoint> roboviz;  // both teams' overlays in the RoboViz protocol, every cycle
+  RoboVizSendLimit robovizLimit;    // --roboviz-rate: whole frames over it are dropped, counted
 };
 
 class EmbeddedMatch {

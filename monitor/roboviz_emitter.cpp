@@ -1,6 +1,7 @@
 #include "monitor/roboviz_emitter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -204,12 +205,12 @@ std::vector<protocol::RoboVizCommand> roboVizFrameOf(const DecisionTrace& trace,
   return out;
 }
 
-Result<RoboVizEmitter> RoboVizEmitter::open(const Endpoint& to, overlays::LayerSet layers,
-                                            overlays::Theme theme) {
+Result<RoboVizEmitter> RoboVizEmitter::open(const Endpoint& to, RoboVizSendLimit limit,
+                                            overlays::LayerSet layers, overlays::Theme theme) {
   if (Status s = checkUdpTarget(to); !s) return Error{"--roboviz " + s.error().message};
   auto socket = UdpSocket::bind("0.0.0.0", 0);
   if (!socket) return Error{"--roboviz " + to.str() + ": " + socket.error().message};
-  return RoboVizEmitter(std::move(socket).value(), to, layers, std::move(theme));
+  return RoboVizEmitter(std::move(socket).value(), to, limit, layers, theme);
 }
 
 void RoboVizEmitter::note(const std::string& error) {
@@ -217,6 +218,11 @@ void RoboVizEmitter::note(const std::string& error) {
 }
 
 void RoboVizEmitter::emit(std::span<const DecisionTrace> traces) {
+  const auto now = std::chrono::steady_clock::now().time_since_epoch();
+  emit(traces, std::chrono::duration<double>(now).count());
+}
+
+void RoboVizEmitter::emit(std::span<const DecisionTrace> traces, double now_s) {
   for (const DecisionTrace& trace : traces) {
     if (trace.player.unum == 0 || trace.player.side == Side::Unknown) continue;
     const auto commands = roboVizFrameOf(trace, layers_, theme_);
@@ -224,6 +230,11 @@ void RoboVizEmitter::emit(std::span<const DecisionTrace> traces) {
     if (!datagrams) {
       ++counters_.unencodable;
       note(datagrams.error().message);
+      continue;
+    }
+    if (!budget_.admit(datagrams->size(), now_s)) {
+      ++counters_.overRateFrames;
+      counters_.overRateDatagrams += datagrams->size();
       continue;
     }
     for (const auto& d : *datagrams) {
@@ -238,6 +249,24 @@ void RoboVizEmitter::emit(std::span<const DecisionTrace> traces) {
     ++counters_.frames;
     counters_.shapes += commands.size() - 2;
   }
+}
+
+std::string roboVizSummary(const RoboVizEmitter& emitter) {
+  const RoboVizEmitterCounters& c = emitter.counters();
+  std::string out = "  roboviz to " + emitter.target().str() + ": " + std::to_string(c.frames) +
+                    " player frames, " + std::to_string(c.shapes) + " shapes in " +
+                    std::to_string(c.udp.datagrams) + " datagrams (" +
+                    std::to_string(c.udp.failed + c.unencodable) + " dropped)";
+  if (c.overRateFrames > 0) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", emitter.datagramsPerSecond());
+    out += "; " + std::to_string(c.overRateFrames) + " frames (" +
+           std::to_string(c.overRateDatagrams) + " datagrams) over the rate limit of " + rate +
+           "/s (--roboviz-rate)";
+  }
+  out += "\n";
+  if (!emitter.firstError().empty()) out += "    first drop: " + emitter.firstError() + "\n";
+  return out;
 }
 
 }  // namespace scorpius::cli

@@ -52,8 +52,9 @@ Status TcpAgentPort::send(std::string_view effectors) {
 }
 
 Result<std::optional<std::string>> TcpAgentPort::receive(std::chrono::milliseconds timeout) {
+  if (allowanceUsed()) return std::optional<std::string>();
   std::string payload;
-  if (frames_.pop(payload)) return std::optional<std::string>(std::move(payload));
+  if (frames_.pop(payload)) return handOut(std::move(payload));
   if (!failure_.empty()) return Error{failure_};
   if (!connection_.isOpen()) return Error{endpoint_.str() + ": agent port is not connected"};
   const auto deadline = Clock::now() + timeout;
@@ -72,10 +73,15 @@ Result<std::optional<std::string>> TcpAgentPort::receive(std::chrono::millisecon
         connection_.shutdown();
         return s.error();
       }
-      if (frames_.pop(payload)) return std::optional<std::string>(std::move(payload));
+      if (frames_.pop(payload)) return handOut(std::move(payload));
     }
     if (Clock::now() >= deadline) return std::optional<std::string>();
   }
+}
+
+std::optional<std::string> TcpAgentPort::handOut(std::string payload) {
+  if (allowance_) --*allowance_;
+  return payload;
 }
 
 void TcpAgentPort::close() {

@@ -37,17 +37,27 @@ class TcpAgentPort final : public protocol::AgentPort {
   [[nodiscard]] const Endpoint& endpoint() const { return endpoint_; }
   [[nodiscard]] bool isOpen() const { return connection_.isOpen(); }
 
+  // Lockstep for `match --connect`: receive() hands out at most `messages` more perceptor
+  // messages and then reports nothing at once. A fast server sends cycle t+1 while the team is
+  // still stepping the last players of cycle t; without the gate some players would decide on
+  // t+1 inside the same Team::step() and their cycle-t traces would never be counted.
+  void allowMessages(std::size_t messages) { allowance_ = messages; }
+  [[nodiscard]] bool allowanceUsed() const { return allowance_ && *allowance_ == 0; }
+
   // rcssserver3d's perceptor messages are a few KiB; anything near this is a broken stream.
   static constexpr std::size_t kMaxPerceptBytes = std::size_t{1} << 20;
 
  private:
+  std::optional<std::string> handOut(std::string payload);
+
   Endpoint endpoint_;
   TcpConnection connection_;
   protocol::FrameAssembler frames_;
   std::vector<std::string> queued_;  // framed messages waiting for open()
   std::vector<char> buffer_;
   bool closed_ = false;
-  std::string failure_;  // why the stream ended; every later call repeats it
+  std::string failure_;                   // why the stream ended; every later call repeats it
+  std::optional<std::size_t> allowance_;  // messages receive() may still hand out; none: any
 };
 
 // `count` ports to one server, connected one after the other in order (the server numbers its

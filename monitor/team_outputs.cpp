@@ -16,7 +16,7 @@ Result<TeamOutputs> TeamOutputs::open(const TeamOutputOptions& options) {
     out.file_.emplace(std::move(file).value());
   }
   if (options.roboviz) {
-    auto emitter = RoboVizEmitter::open(*options.roboviz);
+    auto emitter = RoboVizEmitter::open(*options.roboviz, options.robovizLimit);
     if (!emitter) return emitter.error();
     out.roboviz_.emplace(std::move(emitter).value());
   }
@@ -57,14 +57,7 @@ std::string TeamOutputs::summary() const {
     out +=
         "  trace file " + options_.traceFile + ": " + std::to_string(fileRecords_) + " records\n";
   }
-  if (roboviz_) {
-    const auto& c = roboviz_->counters();
-    out += "  roboviz to " + roboviz_->target().str() + ": " + std::to_string(c.frames) +
-           " player frames, " + std::to_string(c.shapes) + " shapes in " +
-           std::to_string(c.udp.datagrams) + " datagrams (" +
-           std::to_string(c.udp.failed + c.unencodable) + " dropped)\n";
-    if (!roboviz_->firstError().empty()) out += "    first drop: " + roboviz_->firstError() + "\n";
-  }
+  if (roboviz_) out += roboVizSummary(*roboviz_);
   return out;
 }
 

@@ -20,6 +20,7 @@ struct TeamOutputOptions {
   std::optional<Endpoint> traces;   // UDP trace datagrams, every cycle
   std::string traceFile;            // empty: none
   std::optional<Endpoint> roboviz;  // RoboViz drawings, every cycle
+  RoboVizSendLimit robovizLimit;    // whole frames over it are dropped and counted
   int fileEveryCycles = 10;         // the sparkmonitor log's step, so traces line up with it
 };
 

@@ -1,6 +1,7 @@
 // parsePercept: the agent-side reader of perceptor messages (agent_perceptors.h).
 
 #include <cmath>
+#include <iterator>
 
 #include "protocol/agent_perceptors.h"
 #include "protocol/sexpr.h"
@@ -123,8 +124,10 @@ class PerceptReader {
 
   SeenPlayer player(SExpr e) {
     SeenPlayer p;
-    for (std::size_t i = 1; i < e.size() && !failed(); ++i) {
-      const SExpr part = e.child(i);
+    // Children by iterator: child(i) walks from the first child, so indexing would be
+    // quadratic in the entries of a (See ...) with 30 of them.
+    for (auto it = std::next(e.begin()); it != e.end() && !failed(); ++it) {
+      const SExpr part = *it;
       if (part.head() == "team") {
         p.team = std::string(part.child(1).atom());
       } else if (part.head() == "id") {
@@ -142,8 +145,8 @@ class PerceptReader {
 
   Vision vision(SExpr e) {
     Vision v;
-    for (std::size_t i = 1; i < e.size() && !failed(); ++i) {
-      const SExpr obj = e.child(i);
+    for (auto it = std::next(e.begin()); it != e.end() && !failed(); ++it) {
+      const SExpr obj = *it;
       const std::string_view name = obj.head();
       if (name == "P") {
         v.players.push_back(player(obj));

@@ -1,8 +1,38 @@
 #include "protocol/sexpr.h"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 
 namespace scorpius::protocol {
+namespace {
+
+// The stack of open lists: on the stack when the depth limit allows at most 128 open lists (the
+// reader fails before a list deeper than the limit is opened), in a vector otherwise.
+class OpenLists {
+ public:
+  explicit OpenLists(std::size_t capacity) : onHeap_(capacity == 0 || capacity > kInline) {
+    if (onHeap_) heap_.reserve(std::min<std::size_t>(capacity, 1024));
+  }
+  void push_back(std::uint32_t i) {
+    if (onHeap_) {
+      heap_.push_back(i);
+    } else {
+      inline_[size_++] = i;
+    }
+  }
+  void pop_back() { onHeap_ ? heap_.pop_back() : void(--size_); }
+  [[nodiscard]] std::uint32_t back() const { return onHeap_ ? heap_.back() : inline_[size_ - 1]; }
+
+ private:
+  static constexpr std::size_t kInline = 128;
+  bool onHeap_;
+  std::array<std::uint32_t, kInline> inline_{};
+  std::size_t size_ = 0;
+  std::vector<std::uint32_t> heap_;
+};
+
+}  // namespace
 
 const SNode& SExpr::node() const {
   return tree_->nodes()[index_];
@@ -73,10 +103,13 @@ Status parseSExprInto(std::string_view text, SExprTree& tree, const SExprOptions
   if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
     return makeError(options.source, 0, "input larger than 4 GiB");
   }
-  // Root: a virtual list over the whole text. `parents` holds the open lists' node indices.
+  // Every node takes at least two bytes ("a " or "()"), so a quarter of the text is a good
+  // first capacity: one allocation instead of a dozen doublings for a fresh tree.
+  tree.nodes_.reserve(text.size() / 4 + 2);
+  // Root: a virtual list over the whole text. `parents` holds the open lists' node indices;
+  // messages nest a few levels, so the usual depth limits fit a stack buffer.
   tree.nodes_.push_back(SNode{{}, 0, 0, 0, true});
-  std::vector<std::uint32_t> parents;
-  parents.reserve(options.maxDepth + 1);
+  OpenLists parents(options.maxDepth + 1);
   parents.push_back(0);
   SExprReader reader(text, options.maxDepth);
   for (;;) {

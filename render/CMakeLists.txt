@@ -7,7 +7,7 @@ target_link_libraries(render_draw_list INTERFACE Eigen3::Eigen)
 # GL-free pieces: PNG, atomic files, the frame sink, image comparison, cameras. Tools such as
 # `scorpius compare` link this without pulling in OSMesa.
 scorpius_library(render_io
-  SOURCES png_writer.cpp atomic_write.cpp frame_sink.cpp image_compare.cpp camera.cpp
+  SOURCES png_writer.cpp png_rows.cpp atomic_write.cpp frame_sink.cpp image_compare.cpp camera.cpp
   PUBLIC_DEPS soccer render_draw_list Threads::Threads
   PRIVATE_DEPS PNG::PNG ZLIB::ZLIB)
 

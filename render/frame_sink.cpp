@@ -170,6 +170,13 @@ void FrameSink::complete(Job job, const Status& status) {
   queueChanged_.notify_all();
 }
 
+Status FrameSink::drain() {
+  std::unique_lock lock(mutex_);
+  queueChanged_.wait(lock, [&] { return nextIndexed_ == nextSequence_; });
+  if (firstError_) return *firstError_;
+  return Ok{};
+}
+
 Status FrameSink::finish() {
   {
     std::lock_guard lock(mutex_);

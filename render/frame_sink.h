@@ -54,6 +54,9 @@ class FrameSink {
   // An image whose storage an encoder has finished with (or an empty one): rendering into it
   // instead of a fresh Image saves a 3.7 MB allocation and its page faults per 720p frame.
   Image takeSpareImage();
+  // Waits until every frame submitted so far is written (or failed) and returns the first
+  // error if any; the sink stays open. A long stream measures its steady state this way.
+  Status drain();
   // Waits for every queued frame, stops the workers, and returns the first error if any.
   Status finish();
 

@@ -1,5 +1,6 @@
 #include "render/png_writer.h"
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
@@ -7,8 +8,15 @@
 
 #include <png.h>
 
+#include "render/png_rows.h"
+
 namespace scorpius::render {
 namespace {
+
+// zlib's memLevel (hash table and block buffer size), 8 by default. 6 measured 25 % fewer
+// instructions per 720p frame at level 3 with a file 0.5 % smaller (smaller tables stay in
+// cache, and at level 3 the shorter hash chains lose almost no matches); 9 was slower.
+constexpr int kZlibMemLevel = 6;
 
 int filterFlags(PngFilter filter) {
   switch (filter) {
@@ -54,12 +62,37 @@ bool encodeRows(WriteStructs& s, const Image& image, const PngOptions& options, 
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(s.png, options.level);
+  png_set_compression_mem_level(s.png, kZlibMemLevel);
   png_set_filter(s.png, PNG_FILTER_TYPE_BASE, filterFlags(options.filter));
   png_write_info(s.png, s.info);
   png_set_filler(s.png, 0, PNG_FILLER_AFTER);  // input rows are RGBA; the file holds RGB
   png_write_image(s.png, rows);
   png_write_end(s.png, nullptr);
   return true;
+}
+
+// None and Up: the zlib stream is made from the image directly (png_rows.h) and libpng writes
+// the signature, IHDR, the IDAT chunks around that stream (with their CRCs) and IEND.
+constexpr std::size_t kIdatChunk = std::size_t{64} * 1024;
+
+bool writeChunks(WriteStructs& s, const Image& image, const std::vector<std::uint8_t>& zlibStream,
+                 std::vector<std::uint8_t>& out) {
+  if (setjmp(png_jmpbuf(s.png))) return false;  // NOLINT(cert-err52-cpp): libpng's contract
+  png_set_write_fn(s.png, &out, appendToVector, flushNothing);
+  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(s.png, s.info);
+  for (std::size_t at = 0; at < zlibStream.size(); at += kIdatChunk) {
+    png_write_chunk(s.png, reinterpret_cast<png_const_bytep>("IDAT"), zlibStream.data() + at,
+                    std::min(kIdatChunk, zlibStream.size() - at));
+  }
+  png_write_chunk(s.png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+  return true;
+}
+
+bool filteredHere(PngFilter filter) {
+  return filter == PngFilter::None || filter == PngFilter::Up;
 }
 
 }  // namespace
@@ -78,13 +111,23 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions
   s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (s.png != nullptr) s.info = png_create_info_struct(s.png);
   if (s.png == nullptr || s.info == nullptr) return Error{"png: out of memory creating encoder"};
+  std::vector<std::uint8_t> out;
+  out.reserve(image.rgba.size() / 16U);
+  if (filteredHere(options.filter)) {
+    std::vector<std::uint8_t> zlibStream;
+    zlibStream.reserve(image.rgba.size() / 16U);
+    if (!detail::deflateImageRows(image, options.filter == PngFilter::Up, options.level,
+                                  kZlibMemLevel, zlibStream)) {
+      return Error{"png: zlib failed to compress the image"};
+    }
+    if (!writeChunks(s, image, zlibStream, out)) return Error{"png: libpng failed to encode"};
+    return out;
+  }
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
     rows[static_cast<std::size_t>(y)] =
         const_cast<png_bytep>(image.rgba.data() + image.pixelOffset(0, y));  // libpng is not const
   }
-  std::vector<std::uint8_t> out;
-  out.reserve(image.rgba.size() / 16U);
   if (!encodeRows(s, image, options, rows.data(), out))
     return Error{"png: libpng failed to encode"};
   return out;

@@ -14,6 +14,9 @@ enum class PngFilter : std::uint8_t { None, Sub, Up, Average, Paeth, All };
 
 // Defaults are the streaming choice of rendering-stack.md 2.3: level 3 + UP is 6.5 ms / 86 KB at
 // 720p, where libpng's own defaults (level 6, adaptive) take 22 ms. Goldens use level 9 + NONE.
+// None and Up are filtered by encodePng itself straight from the RGBA rows (png_rows.h: the
+// same zlib stream as libpng's row API, a quarter fewer instructions); zlib runs with
+// memLevel 6 for every filter (png_writer.cpp). Sub, Average, Paeth and All go through libpng.
 struct PngOptions {
   int level = 3;  // zlib level 0..9
   PngFilter filter = PngFilter::Up;

@@ -5,20 +5,25 @@
 namespace scorpius::render {
 
 void VertexBatch::begin(GLenum mode, Space space, float lineWidth_px, GLuint texture) {
-  if (!ranges_.empty() && (mode == GL_TRIANGLES || mode == GL_LINES)) {
-    const DrawRange& last = ranges_.back();
-    if (last.mode == mode && last.space == space && last.texture == texture &&
-        last.lineWidth_px == lineWidth_px) {
-      return;  // continue the previous range: same state, so one draw call
+  const std::size_t s = index(space);
+  if (lastRange_[s] != 0 && (mode == GL_TRIANGLES || mode == GL_LINES)) {
+    const DrawRange& last = ranges_[lastRange_[s] - 1];
+    if (last.mode == mode && last.texture == texture && last.lineWidth_px == lineWidth_px) {
+      current_ = lastRange_[s] - 1;  // continue it: same state, so one draw call
+      return;
     }
   }
   ranges_.push_back(
-      DrawRange{mode, static_cast<GLint>(vertices_.size()), 0, lineWidth_px, space, texture});
+      DrawRange{mode, static_cast<GLint>(vertices_[s].size()), 0, lineWidth_px, space, texture});
+  current_ = ranges_.size() - 1;
+  lastRange_[s] = ranges_.size();
 }
 
 void VertexBatch::add(const Eigen::Vector3f& p, const Rgba& c, float u, float v) {
-  vertices_.push_back(UnlitVertex{p.x(), p.y(), p.z(), c.r, c.g, c.b, c.a, u, v});
-  ++ranges_.back().count;
+  DrawRange& range = ranges_[current_];
+  vertices_[index(range.space)].push_back(
+      UnlitVertex{p.x(), p.y(), p.z(), c.r, c.g, c.b, c.a, u, v});
+  ++range.count;
 }
 
 void VertexBatch::addQuad(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
@@ -32,8 +37,11 @@ void VertexBatch::addQuad(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
 }
 
 void VertexBatch::clear() {
-  vertices_.clear();
+  vertices_[0].clear();
+  vertices_[1].clear();
   ranges_.clear();
+  lastRange_[0] = lastRange_[1] = 0;
+  current_ = 0;
 }
 
 VertexStream::VertexStream() {
@@ -61,8 +69,14 @@ VertexStream::~VertexStream() {
 
 void VertexStream::upload(const VertexBatch& batch) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  const auto bytes = static_cast<GLsizeiptr>(batch.vertices().size() * sizeof(UnlitVertex));
-  glBufferData(GL_ARRAY_BUFFER, bytes, batch.vertices().data(), GL_STREAM_DRAW);
+  const auto& world = batch.vertices(Space::World);
+  const auto& screen = batch.vertices(Space::Screen);
+  const auto worldBytes = static_cast<GLsizeiptr>(world.size() * sizeof(UnlitVertex));
+  const auto screenBytes = static_cast<GLsizeiptr>(screen.size() * sizeof(UnlitVertex));
+  glBufferData(GL_ARRAY_BUFFER, worldBytes + screenBytes, nullptr, GL_STREAM_DRAW);
+  if (worldBytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, worldBytes, world.data());
+  if (screenBytes > 0) glBufferSubData(GL_ARRAY_BUFFER, worldBytes, screenBytes, screen.data());
+  screenFirst_ = static_cast<GLint>(world.size());
 }
 
 void VertexStream::draw(const VertexBatch& batch, Space space, const UnlitPrograms& programs,
@@ -86,7 +100,8 @@ void VertexStream::draw(const VertexBatch& batch, Space space, const UnlitProgra
     if (range.mode == GL_LINES || range.mode == GL_LINE_STRIP || range.mode == GL_LINE_LOOP) {
       glLineWidth(range.lineWidth_px);
     }
-    glDrawArrays(range.mode, range.first, range.count);
+    glDrawArrays(range.mode, range.first + (space == Space::Screen ? screenFirst_ : 0),
+                 range.count);
   }
 }
 

@@ -1,9 +1,12 @@
 #pragma once
 // VertexBatch: unlit triangles, lines and glyph quads collected on the CPU, uploaded in one
-// buffer and drawn as ranges. Consecutive GL_TRIANGLES or GL_LINES ranges with the same space,
-// line width and texture share one range (one draw call): drawing order, and so blending, stay
-// exactly those of the commands, and each draw call llvmpipe is spared saves 2-3 us
-// (docs/rendering.md, Performance).
+// buffer and drawn as ranges. World and screen vertices are kept apart, because the renderer
+// draws them in two passes (world with depth test, then screen on top): so a GL_TRIANGLES or
+// GL_LINES range continues the previous range *of its space* when mode, line width and
+// texture match, even when ranges of the other space came in between (an area outline, its
+// home disc and its screen label per player were three ranges per player; now the labels of
+// all players are one). Drawing order within each pass, and so blending, stay exactly those
+// of the commands; each draw call llvmpipe is spared saves 2-3 us (docs/rendering.md).
 
 #include <cstdint>
 #include <vector>
@@ -23,7 +26,7 @@ struct UnlitVertex {
 
 struct DrawRange {
   GLenum mode = GL_TRIANGLES;
-  GLint first = 0;
+  GLint first = 0;  // index into vertices(space)
   GLsizei count = 0;
   float lineWidth_px = 1.0f;
   Space space = Space::World;
@@ -40,12 +43,17 @@ class VertexBatch {
                const Eigen::Vector3f& d, const Rgba& colour);  // two triangles a-b-c, a-c-d
   void clear();
 
-  [[nodiscard]] const std::vector<UnlitVertex>& vertices() const { return vertices_; }
+  [[nodiscard]] const std::vector<UnlitVertex>& vertices(Space space) const {
+    return vertices_[index(space)];
+  }
   [[nodiscard]] const std::vector<DrawRange>& ranges() const { return ranges_; }
 
  private:
-  std::vector<UnlitVertex> vertices_;
+  static std::size_t index(Space space) { return space == Space::Screen ? 1 : 0; }
+  std::vector<UnlitVertex> vertices_[2];  // World, Screen
   std::vector<DrawRange> ranges_;
+  std::size_t lastRange_[2] = {0, 0};  // per space: 1 + index into ranges_, 0 for none
+  std::size_t current_ = 0;            // the range add() appends to
 };
 
 // The two unlit programs: untextured ranges use the plain one, whose fragment shader is only a
@@ -58,7 +66,8 @@ struct UnlitPrograms {
   GLint texturedMvp = -1;
 };
 
-// The GPU side: a VAO and a stream buffer re-filled each time a batch is drawn.
+// The GPU side: a VAO and a stream buffer re-filled (world vertices, then screen vertices)
+// each time a batch is uploaded.
 class VertexStream {
  public:
   VertexStream();
@@ -75,6 +84,7 @@ class VertexStream {
  private:
   GLuint vao_ = 0;
   GLuint vbo_ = 0;
+  GLint screenFirst_ = 0;  // where the screen vertices start in the buffer
 };
 
 }  // namespace scorpius::render

@@ -34,26 +34,6 @@ bool isRestart(PlayMode m) {
   }
 }
 
-// The side that takes a restart or kick-off.
-Side takerOf(PlayMode m) {
-  switch (m) {
-    case PlayMode::KickOffLeft:
-    case PlayMode::KickInLeft:
-    case PlayMode::CornerKickLeft:
-    case PlayMode::GoalKickLeft:
-    case PlayMode::FreeKickLeft:
-      return Side::Left;
-    case PlayMode::KickOffRight:
-    case PlayMode::KickInRight:
-    case PlayMode::CornerKickRight:
-    case PlayMode::GoalKickRight:
-    case PlayMode::FreeKickRight:
-      return Side::Right;
-    default:
-      return Side::Unknown;
-  }
-}
-
 // Moves agents of `side` (Unknown: every side) that stand within `radius` of `centre` out to
 // `moveDist`, radially, keeping their height (soccerruleaspect.cpp ClearPlayers).
 void clearAround(SimState& s, const Eigen::Vector2d& centre, double radius, double moveDist,
@@ -108,7 +88,7 @@ void checkBallLeft(const SimParams& p, SimState& s, std::vector<SimEvent>& event
   }
   if (!beyondGoalLine && std::abs(b.y()) <= p.field.halfWidth() + r) return;
   const PlayMode restart = restartAfterOut(p, b, s.referee.lastTouchSide);
-  events.push_back({EventKind::BallOut, s.cycle, restart, takerOf(restart), 0});
+  events.push_back({EventKind::BallOut, s.cycle, restart, restartTaker(restart), 0});
   placeBall(p, s, restartSpot(p, restart, b));
   setPlayMode(p, s, restart, events);
 }
@@ -172,7 +152,7 @@ void noteIndirectKicker(const SimParams& p, SimState& s, PlayMode m,
                         const std::vector<AgentSlot>& all) {
   if (!p.rules.indirectRestartRules || !isIndirect(m)) return;
   for (AgentSlot slot : all) {
-    if (s.agents[slot].id.side != takerOf(m)) continue;
+    if (s.agents[slot].id.side != restartTaker(m)) continue;
     s.referee.indirectKicker = slot;
     s.referee.kickerLeftBall = false;
     return;
@@ -234,7 +214,7 @@ void updateMode(const SimParams& p, SimState& s, const std::vector<AgentSlot>& a
   } else if (m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight) {
     keepInOwnHalf(p, s);
     clearAround(s, Eigen::Vector2d::Zero(), p.field.centreCircleRadius_m,
-                p.rules.freeKickMoveDist_m, opposite(takerOf(m)));
+                p.rules.freeKickMoveDist_m, opposite(restartTaker(m)));
     if (touchedNow || secondsInMode(p, s) >= p.rules.dropBall_s) {
       setPlayMode(p, s, PlayMode::PlayOn, events);
       noteIndirectKicker(p, s, m, all);
@@ -242,9 +222,9 @@ void updateMode(const SimParams& p, SimState& s, const std::vector<AgentSlot>& a
   } else if (isRestart(m)) {
     const Eigen::Vector3d spot = s.ball.pos_m;
     clearAround(s, spot.head<2>(), p.rules.freeKickDistance_m, p.rules.freeKickMoveDist_m,
-                opposite(takerOf(m)));
+                opposite(restartTaker(m)));
     const bool paused = secondsInMode(p, s) < p.rules.kickInPause_s;
-    const bool taken = touchedNow && !paused && r.lastTouchSide == takerOf(m);
+    const bool taken = touchedNow && !paused && r.lastTouchSide == restartTaker(m);
     if (taken || secondsInMode(p, s) >= p.rules.dropBall_s) {
       setPlayMode(p, s, PlayMode::PlayOn, events);
       if (taken) noteIndirectKicker(p, s, m, all);
@@ -290,7 +270,7 @@ void setPlayMode(const SimParams&, SimState& s, PlayMode mode, std::vector<SimEv
   s.referee.playMode = mode;
   s.referee.modeStartCycle = s.cycle;
   s.referee.indirectKicker.reset();  // set again by the referee when a restart is taken
-  events.push_back({EventKind::PlayModeChange, s.cycle, mode, takerOf(mode), 0});
+  events.push_back({EventKind::PlayModeChange, s.cycle, mode, restartTaker(mode), 0});
 }
 
 void placeBall(const SimParams&, SimState& s, const Eigen::Vector3d& pos_m,

@@ -4,13 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "soccer/ball_trajectory.h"
+
 namespace scorpius::ball {
 namespace {
 
 // A flight ends at a ground contact; balls settle after a handful of bounces (e = 0.68 takes
 // a 5 m/s impact below the 0.8 m/s bounce threshold in 5 contacts), so this cap is never the
 // reason a prediction ends in practice.
-constexpr int kMaxContacts = 24;
+constexpr int kMaxContacts = Trajectory::kMaxContacts;
 
 double horizontalSpeed(const BallState& s) {
   return s.vel_mps.head<2>().norm();
@@ -122,7 +124,8 @@ std::vector<BallState> predictPath(const BallState& s, double horizon_s, double 
   if (step_s <= 0.0 || horizon_s < 0.0) return path;
   const int n = static_cast<int>(std::floor(horizon_s / step_s + 1e-9));
   path.reserve(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) path.push_back(predict(s, i * step_s, p));
+  const Trajectory trajectory(s, p);
+  for (int i = 0; i <= n; ++i) path.push_back(trajectory.at(i * step_s));
   return path;
 }
 
@@ -210,6 +213,47 @@ Eigen::Vector2d stopPoint(const BallState& s, const BallModelParams& p) {
         out = start.pos_m.head<2>() + start.vel_mps.head<2>() / p.rollingDecay_per_s;
       });
   return out;
+}
+
+Trajectory::Trajectory(const BallState& s, const BallModelParams& p) : p_(p) {
+  const double ka = p.airDecay_per_s;
+  walkSegments(
+      s, p,
+      [&](const BallState& start, double duration) {
+        const double vh = horizontalSpeed(start);
+        flights_[static_cast<std::size_t>(flightCount_++)] = {
+            start, duration, vh, vh * (1.0 - std::exp(-ka * duration)) / ka};
+        return false;
+      },
+      [&](const BallState& start) { roll_ = start; });
+}
+
+// predict()'s walk over the stored segments.
+BallState Trajectory::at(double dt_s) const {
+  double left = std::max(0.0, dt_s);
+  for (int i = 0; i < flightCount_; ++i) {
+    const Flight& f = flights_[static_cast<std::size_t>(i)];
+    if (f.duration_s >= left) return flyFor(f.start, left, p_);
+    left -= f.duration_s;
+  }
+  return rollFor(roll_, left, p_);
+}
+
+// timeToCover()'s walk over the stored segments.
+std::optional<double> Trajectory::timeToCover(double distance_m) const {
+  double remaining = distance_m;
+  double elapsed = 0.0;
+  const double ka = p_.airDecay_per_s;
+  for (int i = 0; i < flightCount_; ++i) {
+    const Flight& f = flights_[static_cast<std::size_t>(i)];
+    if (remaining <= f.covered_m) {
+      return elapsed - std::log(1.0 - ka * remaining / f.horizontalSpeed_mps) / ka;
+    }
+    remaining -= f.covered_m;
+    elapsed += f.duration_s;
+  }
+  if (const auto t = rollingTimeToCover(remaining, horizontalSpeed(roll_), p_)) return elapsed + *t;
+  return std::nullopt;
 }
 
 }  // namespace scorpius::ball

@@ -85,6 +85,9 @@ struct ShootTargetTrace {
   double Tr_s = 0.0;  // our time to get behind the ball and kick
   double dt_s = 0.0;  // Tg - (Tb + Tr); > 0 means the shot beats the goalie
   PlayerId goalie;    // unum 0 when no goalie is known (empty goal)
+  // Ball-centre height wanted over the goal line: 0 for a ground target, else an aerial one
+  // (the elevation that gets it there is shot.elevation_rad).
+  double height_m = 0.0;
 };
 
 struct ShootTrace {

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string_view>
 
+#include "soccer/side.h"
+
 namespace scorpius {
 
 enum class PlayMode : std::uint8_t {
@@ -74,6 +76,33 @@ constexpr std::optional<PlayMode> playModeFromName(std::string_view name) {
     if (kPlayModeNames[i] == name) return static_cast<PlayMode>(i);
   }
   return std::nullopt;
+}
+
+// The team that takes the restart of play mode m (an offside of one team is a free kick for the
+// other); Unknown for the modes nobody restarts: BeforeKickOff, PlayOn, a goal, GameOver.
+constexpr Side restartTaker(PlayMode m) {
+  switch (m) {
+    case PlayMode::KickOffLeft:
+    case PlayMode::KickInLeft:
+    case PlayMode::CornerKickLeft:
+    case PlayMode::GoalKickLeft:
+    case PlayMode::FreeKickLeft:
+    case PlayMode::DirectFreeKickLeft:
+    case PlayMode::OffsideRight:
+    case PlayMode::PassLeft:
+      return Side::Left;
+    case PlayMode::KickOffRight:
+    case PlayMode::KickInRight:
+    case PlayMode::CornerKickRight:
+    case PlayMode::GoalKickRight:
+    case PlayMode::FreeKickRight:
+    case PlayMode::DirectFreeKickRight:
+    case PlayMode::OffsideLeft:
+    case PlayMode::PassRight:
+      return Side::Right;
+    default:
+      return Side::Unknown;
+  }
 }
 
 }  // namespace scorpius

@@ -55,6 +55,11 @@ struct ShootParams {
   double alignTolerance_rad =
       kPi / 120;                      // kick when self->ball is this close to the target bearing
   double shotArrivalSpeed_mps = 2.0;  // least speed wanted when the ball crosses the line
+  // Heights per lateral target: the ground, then aerial targets evenly from lowestAerial_m up
+  // to goalHeight - crossbarMargin_m (ball centre over the goal line); 1 = ground only.
+  int heightTargets = 3;
+  double lowestAerial_m = 0.45;    // a lower aerial ball is as easy to catch as a ground one
+  double crossbarMargin_m = 0.15;  // keep aerial targets this far under the crossbar
 };
 
 struct PassTypeParams {

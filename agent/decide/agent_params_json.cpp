@@ -88,6 +88,11 @@ void addDecisions(std::vector<Entry>& t, AgentParams& a) {
                "posts, pass: its allowed error)"});
   t.push_back({"shoot", "shotArrivalSpeed_mps", &s.shotArrivalSpeed_mps,
                "least ball speed at the goal line"});
+  t.push_back({"shoot", "heightTargets", &s.heightTargets,
+               "heights per lateral target: ground plus aerial ones under the crossbar"});
+  t.push_back({"shoot", "lowestAerial_m", &s.lowestAerial_m, "lowest aerial target height"});
+  t.push_back({"shoot", "crossbarMargin_m", &s.crossbarMargin_m,
+               "aerial targets kept this far under the crossbar"});
   addPassType(t, "pass.secure", a.pass.secure);
   addPassType(t, "pass.normal", a.pass.normal);
   addPassType(t, "pass.risky", a.pass.risky);

@@ -7,6 +7,7 @@
 #include "agent/decide/can_shoot_to_position.h"
 #include "agent/decide/time_models.h"
 #include "soccer/ball_model.h"
+#include "soccer/ball_trajectory.h"
 
 namespace scorpius::agent {
 namespace {
@@ -29,11 +30,13 @@ std::vector<PathPoint> pathPoints(const BallState& launch, const Eigen::Vector2d
   const Eigen::Vector2d u =
       len > 1e-9 ? Eigen::Vector2d((target - from) / len) : Eigen::Vector2d::UnitX();
   const int n = std::max(1, static_cast<int>(std::ceil(len / p.pass.pathStep_m)));
+  const ball::Trajectory ball(launch, p.ballModel);
+  out.reserve(static_cast<std::size_t>(n));
   for (int i = 1; i <= n; ++i) {
     const double s = len * i / n;
-    const auto t = ball::timeToCover(launch, s, p.ballModel);
+    const auto t = ball.timeToCover(s);
     if (!t) break;
-    const double z = ball::predict(launch, *t, p.ballModel).pos_m.z();
+    const double z = ball.at(*t).pos_m.z();
     out.push_back({from + s * u, s, t1 + p.body.kickDelay_s + *t + type.E2_s,
                    z > p.players.maxInterceptHeight_m});
   }

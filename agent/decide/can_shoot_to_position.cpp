@@ -7,6 +7,7 @@
 
 #include "agent/decide/time_models.h"
 #include "soccer/ball_model.h"
+#include "soccer/ball_trajectory.h"
 
 namespace scorpius::agent {
 namespace {
@@ -37,20 +38,22 @@ std::vector<Blocker> blockersOnPath(const WorldModel& wm, const Eigen::Vector2d&
 }
 
 // Horizontal speed when the ball has covered distance_m; 0 when it stops short.
-double speedAt(const BallState& s, double distance_m, const ball::BallModelParams& bm) {
-  const auto t = ball::timeToCover(s, distance_m, bm);
+double speedAt(const ball::Trajectory& ball, double distance_m) {
+  const auto t = ball.timeToCover(distance_m);
   if (!t) return 0.0;
-  return ball::predict(s, *t, bm).vel_mps.head<2>().norm();
+  return ball.at(*t).vel_mps.head<2>().norm();
 }
 
-bool clearsBlockers(const BallState& s, const std::vector<Blocker>& blockers,
+double speedAt(const BallState& s, double distance_m, const ball::BallModelParams& bm) {
+  return speedAt(ball::Trajectory(s, bm), distance_m);
+}
+
+bool clearsBlockers(const ball::Trajectory& ball, const std::vector<Blocker>& blockers,
                     const AgentParams& p) {
   for (const auto& b : blockers) {
-    const auto t = ball::timeToCover(s, b.along_m, p.ballModel);
+    const auto t = ball.timeToCover(b.along_m);
     if (!t) return true;  // it stops before the blocker: the power check decides
-    if (ball::predict(s, *t, p.ballModel).pos_m.z() <= p.players.maxInterceptHeight_m) {
-      return false;
-    }
+    if (ball.at(*t).pos_m.z() <= p.players.maxInterceptHeight_m) return false;
   }
   return true;
 }
@@ -97,10 +100,11 @@ ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest&
         request.fullPower ? p.body.maxKickForce
                           : powerFor(ball, dir, elev, out.distance_m, request.arrivalSpeed_mps, p);
     const BallState s = launchedBall(ball, dir, elev, std::min(power, p.body.maxKickForce), p);
-    if (!clearsBlockers(s, blockers, p)) continue;
+    const ball::Trajectory flight(s, p.ballModel);
+    if (!clearsBlockers(flight, blockers, p)) continue;
     if (!foundMin) out.minElevation_rad = elev;
     foundMin = true;
-    const double arrival = speedAt(s, out.distance_m, p.ballModel);
+    const double arrival = speedAt(flight, out.distance_m);
     if (power > p.body.maxKickForce || arrival + 1e-9 < request.arrivalSpeed_mps) continue;
     out.ok = true;
     out.refusal = Refusal::Accepted;

@@ -3,35 +3,6 @@
 #include <algorithm>
 
 namespace scorpius::agent {
-namespace {
-
-// The side a restart mode gives the ball to; Unknown for modes that are not restarts.
-Side takerOf(PlayMode m) {
-  switch (m) {
-    case PlayMode::KickOffLeft:
-    case PlayMode::KickInLeft:
-    case PlayMode::CornerKickLeft:
-    case PlayMode::GoalKickLeft:
-    case PlayMode::FreeKickLeft:
-    case PlayMode::DirectFreeKickLeft:
-    case PlayMode::OffsideRight:  // an offside of the right team is a free kick for the left
-    case PlayMode::PassLeft:
-      return Side::Left;
-    case PlayMode::KickOffRight:
-    case PlayMode::KickInRight:
-    case PlayMode::CornerKickRight:
-    case PlayMode::GoalKickRight:
-    case PlayMode::FreeKickRight:
-    case PlayMode::DirectFreeKickRight:
-    case PlayMode::OffsideLeft:
-    case PlayMode::PassRight:
-      return Side::Right;
-    default:
-      return Side::Unknown;
-  }
-}
-
-}  // namespace
 
 SetPlay setPlayOf(PlayMode mode, Side ours) {
   switch (mode) {
@@ -44,7 +15,7 @@ SetPlay setPlayOf(PlayMode mode, Side ours) {
     case PlayMode::GameOver:
       return SetPlay::Idle;
     default:
-      return takerOf(mode) == ours ? SetPlay::OurRestart : SetPlay::TheirRestart;
+      return restartTaker(mode) == ours ? SetPlay::OurRestart : SetPlay::TheirRestart;
   }
 }
 

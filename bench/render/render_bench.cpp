@@ -34,6 +34,11 @@ struct Figures {
   double render = 0, encode = 0, whole = 0, serial = 0, bound = 0, ratio = 0;
   double pngKiB = 0;
   double cpuPerWall = 0;  // whole pipeline: process CPU seconds per wall second
+  // Whole pipeline, CPU milliseconds per frame: the render (main) thread and everything else
+  // (the encoders). Against 1000 / render and 1000 / encode they show how much each stage
+  // slows down when both run at once (shared caches and memory bandwidth).
+  double renderThreadMs = 0, encoderThreadsMs = 0;
+  double renderAloneMs = 0, encodeAloneMs = 0;  // the same, CPU per frame of render / encode only
 };
 
 // Every frame differs: players drift and the overlays turn with the frame number.
@@ -59,6 +64,12 @@ double median(std::vector<double> values) {
 double processCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
@@ -92,16 +103,29 @@ Figures measure(int width, int height, int frames, int threads, const std::files
   // change on a shared machine hits all of them alike instead of skewing the ratio.
   constexpr int kRounds = 5;
   const int perRound = std::max(4, frames / kRounds);
-  std::vector<double> render, encode, serial, whole, cpuPerWall;
+  std::vector<double> render, encode, serial, whole, cpuPerWall, renderMs, encoderMs;
+  std::vector<double> renderAloneMs, encodeAloneMs;
   std::size_t bytes = 0, encoded = 0;
+  // One sink for all rounds, as a monitor streams into one: each round is timed from the first
+  // submit until its last frame is written (drain), so it sees the sink's steady state (spare
+  // images reused, workers running) rather than start-up.
+  FrameSinkOptions sinkOptions;
+  sinkOptions.dir = tmp / ("whole_" + std::to_string(width));
+  sinkOptions.encoderThreads = threads;
+  auto createdSink = FrameSink::create(sinkOptions);
+  if (!createdSink) check(createdSink.error());
+  FrameSink& sink = **createdSink;
   for (int round = 0; round < kRounds; ++round) {
     const int first = round * perRound % frames;
     const auto frameAt = [&](int k) { return static_cast<std::size_t>((first + k) % frames); };
+    double cpu0 = threadCpuSeconds();
     auto start = Clock::now();
     for (int k = 0; k < perRound; ++k) {
       check(renderer.renderInto(scene[frameAt(k)], overlays[frameAt(k)], image));
     }
     render.push_back(perRound / seconds(start));
+    renderAloneMs.push_back(1e3 * (threadCpuSeconds() - cpu0) / perRound);
+    cpu0 = threadCpuSeconds();
     start = Clock::now();
     for (int k = 0; k < perRound; ++k) {
       auto png = encodePng(image);
@@ -110,6 +134,7 @@ Figures measure(int width, int height, int frames, int threads, const std::files
       ++encoded;
     }
     encode.push_back(perRound / seconds(start));
+    encodeAloneMs.push_back(1e3 * (threadCpuSeconds() - cpu0) / perRound);
     const auto serialDir = tmp / ("serial_" + std::to_string(width));
     std::filesystem::create_directories(serialDir);
     start = Clock::now();
@@ -120,31 +145,34 @@ Figures measure(int width, int height, int frames, int threads, const std::files
       check(writeFileAtomically(serialDir / FrameSink::fileNameFor(frameAt(k)), *png));
     }
     serial.push_back(perRound / seconds(start));
-    FrameSinkOptions sinkOptions;
-    sinkOptions.dir = tmp / ("whole_" + std::to_string(width));
-    sinkOptions.encoderThreads = threads;
-    auto sink = FrameSink::create(sinkOptions);
-    if (!sink) check(sink.error());
-    const double cpuStart = processCpuSeconds();
+    const double cpuStart = processCpuSeconds(), mainStart = threadCpuSeconds();
     start = Clock::now();
     for (int k = 0; k < perRound; ++k) {
       const Frame& frame = scene[frameAt(k)];
-      Image frameImage = (*sink)->takeSpareImage();
+      Image frameImage = sink.takeSpareImage();
       check(renderer.renderInto(frame, overlays[frameAt(k)], frameImage));
-      check((*sink)->submit(std::move(frameImage),
-                            FrameInfo{frame.index, frame.game.time_s, 1, "PlayOn", 2, 1}));
+      check(sink.submit(std::move(frameImage),
+                        FrameInfo{frame.index, frame.game.time_s, 1, "PlayOn", 2, 1}));
     }
-    check((*sink)->finish());
+    check(sink.drain());
     const double wall = seconds(start);
     whole.push_back(perRound / wall);
-    cpuPerWall.push_back((processCpuSeconds() - cpuStart) / wall);
+    const double cpu = processCpuSeconds() - cpuStart, mainCpu = threadCpuSeconds() - mainStart;
+    cpuPerWall.push_back(cpu / wall);
+    renderMs.push_back(1e3 * mainCpu / perRound);
+    encoderMs.push_back(1e3 * (cpu - mainCpu) / perRound);
   }
+  check(sink.finish());
   Figures f{width, height};
   f.render = median(render);
   f.encode = median(encode);
   f.serial = median(serial);
   f.whole = median(whole);
   f.cpuPerWall = median(cpuPerWall);
+  f.renderThreadMs = median(renderMs);
+  f.encoderThreadsMs = median(encoderMs);
+  f.renderAloneMs = median(renderAloneMs);
+  f.encodeAloneMs = median(encodeAloneMs);
   f.pngKiB = static_cast<double>(bytes) / static_cast<double>(encoded) / 1024.0;
   f.bound = std::min(f.render, f.encode * threads);
   f.ratio = f.whole / f.bound;
@@ -160,16 +188,22 @@ void print(const Figures& f, int threads) {
       "%dx%d  bound min(render, encode x %d) = %.1f fps   whole / bound = %.1f %%   CPU/wall while "
       "whole %.2f\n",
       f.width, f.height, threads, f.bound, 100.0 * f.ratio, f.cpuPerWall);
+  std::printf(
+      "%dx%d  while whole, CPU per frame: render thread %.2f ms (alone %.2f), encoder threads "
+      "%.2f ms (alone %.2f)\n",
+      f.width, f.height, f.renderThreadMs, f.renderAloneMs, f.encoderThreadsMs, f.encodeAloneMs);
 }
 
 std::string json(const Figures& f) {
-  char text[512];
-  std::snprintf(text, sizeof text,
-                "\"%dp\":{\"render_fps\":%.1f,\"encode_fps\":%.1f,\"whole_fps\":%.1f,"
-                "\"baseline_serial_fps\":%.1f,\"bound_fps\":%.1f,\"whole_over_bound\":%.3f,"
-                "\"png_kib\":%.1f,\"whole_cpu_per_wall\":%.2f}",
-                f.height, f.render, f.encode, f.whole, f.serial, f.bound, f.ratio, f.pngKiB,
-                f.cpuPerWall);
+  char text[768];
+  std::snprintf(
+      text, sizeof text,
+      "\"%dp\":{\"render_fps\":%.1f,\"encode_fps\":%.1f,\"whole_fps\":%.1f,"
+      "\"baseline_serial_fps\":%.1f,\"bound_fps\":%.1f,\"whole_over_bound\":%.3f,"
+      "\"png_kib\":%.1f,\"whole_cpu_per_wall\":%.2f,\"whole_render_thread_ms\":%.2f,"
+      "\"whole_encoder_threads_ms\":%.2f,\"render_alone_ms\":%.2f,\"encode_alone_ms\":%.2f}",
+      f.height, f.render, f.encode, f.whole, f.serial, f.bound, f.ratio, f.pngKiB, f.cpuPerWall,
+      f.renderThreadMs, f.encoderThreadsMs, f.renderAloneMs, f.encodeAloneMs);
   return text;
 }
 

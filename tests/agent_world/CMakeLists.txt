@@ -11,6 +11,7 @@ scorpius_test(agent_world_tests
     params_and_say_test.cpp
     localisation_test.cpp
     skills_test.cpp
+    shoot_heights_test.cpp
   DEPS agent agent_world_fixtures)
 
 # Skills in the embedded simulation (links sim/, which agent/ itself never does).
@@ -18,8 +19,15 @@ scorpius_test(agent_world_sim_tests
   SOURCES
     sim_harness.cpp
     sim_skills_test.cpp
+    shooting_lab_test.cpp
   DEPS agent sim)
 
 # Reproduces the paper's Fig. 1 from the real monitor fixture: docs/figures/ball_prediction.png.
 add_executable(ball_prediction_figure ball_prediction_figure.cpp)
 target_link_libraries(ball_prediction_figure PRIVATE agent_world_fixtures PNG::PNG)
+
+# The ball trajectory table (soccer/ball_trajectory.h) against the closed-form model and the
+# real fixtures.
+scorpius_test(agent_world_trajectory_tests
+  SOURCES ball_trajectory_test.cpp
+  DEPS agent agent_world_fixtures)

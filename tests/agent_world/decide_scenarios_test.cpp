@@ -22,7 +22,8 @@ TEST(ShootToGoal, FindsTheFreeShotWhenTheGoalieIsOutOfPosition) {
   addOpponent(wm, 1, {12.0, 6.0});  // the keeper has wandered out
   const AgentParams p;
   const ShootTrace shot = shootToGoal(wm, p);
-  ASSERT_EQ(shot.targets.size(), 7u);
+  // 7 lateral targets at 3 heights (the ground first): agent.json shoot.heightTargets.
+  ASSERT_EQ(shot.targets.size(), 21u);
   ASSERT_TRUE(shot.ok);
   const auto& best = shot.targets[static_cast<std::size_t>(shot.chosen)];
   EXPECT_GT(best.dt_s, 0.0);
@@ -30,7 +31,7 @@ TEST(ShootToGoal, FindsTheFreeShotWhenTheGoalieIsOutOfPosition) {
   EXPECT_EQ(best.goalie.unum, 1);
   EXPECT_NEAR(best.dt_s, best.Tg_s - (best.Tb_s + best.Tr_s), 1e-12);  // equation (1)
   // The target farthest from the keeper (at -y) leaves him the most time, the one at +y the least.
-  EXPECT_GT(shot.targets.front().dt_s, shot.targets.back().dt_s);
+  EXPECT_GT(shot.targets.front().dt_s, shot.targets[6].dt_s);
   EXPECT_LE(best.shot.power, p.body.maxKickForce);
 }
 
@@ -41,9 +42,9 @@ TEST(ShootToGoal, RefusesTheShotTheGoalieCovers) {
   EXPECT_FALSE(shot.ok);
   EXPECT_EQ(shot.chosen, -1);
   for (const auto& t : shot.targets) {
-    EXPECT_TRUE(t.shot.ok);  // the position can be shot to ...
-    EXPECT_LT(t.dt_s, 0.0);  // ... but the goalie gets there first
-    EXPECT_EQ(t.refusal, Refusal::GoalieFaster);
+    EXPECT_LT(t.dt_s, 0.0);  // the goalie gets there first ...
+    // ... or the ball lifted over him would pass over the bar (shoot_heights_test.cpp).
+    EXPECT_EQ(t.refusal, t.shot.ok ? Refusal::GoalieFaster : Refusal::TooSteep);
   }
 }
 

@@ -34,6 +34,16 @@ void bar(PngCanvas& canvas, const Chart& chart, double x0, double y0, double x1,
                   static_cast<int>(chart.px(x1)), static_cast<int>(chart.py(y0)), colour);
 }
 
+// The smallest 1, 2 or 5 times a power of ten that splits `range` into at most `count` steps.
+double niceStep(double range, int count) {
+  const double raw = range / count;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * decade >= raw) return m * decade;
+  }
+  return 10.0 * decade;
+}
+
 std::string percent(double share) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * share);
@@ -51,7 +61,10 @@ Status strategyFigure(const TournamentResults& run, const std::string& path) {
   f.ytick = 0.1;
   f.title = "Strategy time share per ball section: " + run.setup.teamA + ", " +
             std::to_string(run.matches.size()) + " matches";
-  f.xlabel = "ball section along the field: 1 = own goal line .. 5 = opponent's goal line";
+  for (std::size_t sec = 0; sec < kBallSections; ++sec) {
+    f.xcategories.push_back(std::to_string(sec + 1) + " (" + percent(a.sectionShare[sec]) + ")");
+  }
+  f.xlabel = "ball section (share of match time): 1 = own goal line .. 5 = opponent's goal line";
   f.ylabel = "share of player decisions";
   PngCanvas canvas(f.left_px + f.width_px + 200, f.top_px + f.height_px + 60, kWhite, kFont);
   Chart chart(canvas, f);
@@ -70,8 +83,6 @@ Status strategyFigure(const TournamentResults& run, const std::string& path) {
       }
       y += h;
     }
-    canvas.text(static_cast<int>(chart.px(sec + 0.3)), f.top_px - 6,
-                percent(a.sectionShare[sec]) + " of time", 12, kInk);
   }
   chart.legend(legend);
   return canvas.writePng(path);
@@ -88,9 +99,10 @@ Status passFigure(const TournamentResults& run, const std::string& path) {
   f.xmax = kPassTypes;
   f.xtick = 1;
   f.ymin = 0;
-  f.ytick = std::max(1, most / 10 + 1);
+  f.ytick = std::max(1.0, niceStep(1.15 * most, 10));
   f.ymax = f.ytick * std::ceil(1.15 * most / f.ytick);
-  f.title = "Passes by type (secure | normal | risky): kicked (light) and completed (dark)";
+  f.xcategories = {"secure", "normal", "risky"};
+  f.title = "Passes by type: kicked (light) and completed (dark)";
   f.xlabel = "pass type; bars: " + run.setup.teamA + " left, " + run.setup.teamB + " right";
   f.ylabel = "passes over " + std::to_string(run.matches.size()) + " matches";
   PngCanvas canvas(f.left_px + f.width_px + 240, f.top_px + f.height_px + 60, kWhite, kFont);

@@ -180,6 +180,79 @@ TEST(RoboVizEmitter, SendsBothTeamsOverUdpToOurRoboVizReceiver) {
   EXPECT_TRUE(sawRight);
 }
 
+TEST(SendBudget, TakesWholeGroupsUpToTheBurstThenTheRate) {
+  SendBudget budget(100, 10);  // 100 datagrams/s, 10 back to back
+  EXPECT_TRUE(budget.admit(6, 0.0));
+  EXPECT_FALSE(budget.admit(6, 0.0));  // 4 left: a 6-datagram frame waits, it is never split
+  EXPECT_TRUE(budget.admit(4, 0.0));
+  EXPECT_FALSE(budget.admit(1, 0.0));
+  EXPECT_FALSE(budget.admit(6, 0.05));  // 5 tokens after 50 ms
+  EXPECT_TRUE(budget.admit(6, 0.06));   // 6 after 60 ms
+  EXPECT_TRUE(budget.admit(25, 1.0));   // larger than the burst: sent when the bucket is full
+  EXPECT_FALSE(budget.admit(1, 1.1));   // ... and paid back: -15 + 10 tokens
+  EXPECT_TRUE(budget.admit(1, 1.2));
+  SendBudget none(0, 10);
+  for (int i = 0; i < 1000; ++i) ASSERT_TRUE(none.admit(50, 0.0));
+}
+
+// One real cycle of 22 players (about 185 datagrams) fits the default burst, so a real-time
+// match (one cycle per 0.02 s) loses no frame; the same frames 200 times faster than real time (an
+// embedded match) are cut to the default rate, whole frames only.
+TEST(RoboVizEmitter, TheDefaultLimitPassesRealTimeAndCutsAFastMatchToTheRate) {
+  ASSERT_EQ(matchTraces().size(), 22u);
+  RoboVizReceiver sink = RoboVizReceiver::open({"127.0.0.1", 0}).value();  // never read
+  auto realTime = RoboVizEmitter::open({"127.0.0.1", sink.port()});
+  ASSERT_TRUE(realTime) << realTime.error().message;
+  for (int cycle = 0; cycle < 10; ++cycle) realTime->emit(matchTraces(), cycle * 0.02);
+  EXPECT_EQ(realTime->counters().overRateFrames, 0u);
+  EXPECT_EQ(realTime->counters().frames, 10u * 22u);
+  const double perCycle = static_cast<double>(realTime->counters().udp.datagrams) / 10.0;
+  EXPECT_LE(perCycle, kRoboVizSendBurst);
+  EXPECT_LE(perCycle / 0.02, kDefaultRoboVizSendRate);
+
+  auto fast = RoboVizEmitter::open({"127.0.0.1", sink.port()});
+  ASSERT_TRUE(fast);
+  for (int cycle = 0; cycle < 200; ++cycle) fast->emit(matchTraces(), cycle * 0.0001);
+  const auto& c = fast->counters();
+  EXPECT_EQ(c.frames + c.overRateFrames, 200u * 22u);
+  EXPECT_GT(c.overRateFrames, 0u);
+  // 0.0199 s at 10,000/s plus the burst, and at most one frame's excess: 414 of 37,000 wanted.
+  const double allowed = 0.0199 * kDefaultRoboVizSendRate + kRoboVizSendBurst;
+  EXPECT_LE(static_cast<double>(c.udp.datagrams), allowed + 16);
+  EXPECT_GE(static_cast<double>(c.udp.datagrams), allowed - 16);
+  EXPECT_NE(roboVizSummary(*fast).find("over the rate limit of 10000/s (--roboviz-rate)"),
+            std::string::npos)
+      << roboVizSummary(*fast);
+}
+
+// Over the limit every frame that arrives is whole: its shapes are all shown after its swap.
+TEST(RoboVizEmitter, FramesOverTheRateAreDroppedWholeAndCounted) {
+  RoboVizReceiver receiver = RoboVizReceiver::open({"127.0.0.1", 0}).value();
+  auto emitter = RoboVizEmitter::open({"127.0.0.1", receiver.port()}, {40, 40});
+  ASSERT_TRUE(emitter) << emitter.error().message;
+  for (const DecisionTrace& t : matchTraces()) {
+    emitter->emit(std::span(&t, 1), 0.0);  // all at one instant: only the burst goes out
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_TRUE(receiver.poll());
+  }
+  const auto& sent = emitter->counters();
+  EXPECT_GT(sent.frames, 3u);
+  EXPECT_GT(sent.overRateFrames, 0u);
+  EXPECT_EQ(sent.frames + sent.overRateFrames, 22u);
+  EXPECT_LE(sent.udp.datagrams, 40u);
+  EXPECT_GT(sent.overRateDatagrams, 0u);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (receiver.counters().datagrams < sent.udp.datagrams &&
+         std::chrono::steady_clock::now() < deadline) {
+    ASSERT_TRUE(receiver.poll());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(receiver.counters().datagrams, sent.udp.datagrams);
+  const protocol::RvVisible visible = receiver.sets().visible();
+  EXPECT_EQ(visible.agentAnnotations.size(), sent.frames);  // every frame sent kept its swap
+  EXPECT_EQ(visible.shapes.size(), sent.shapes);
+}
+
 TEST(RoboVizEmitter, ABadTargetIsOneLineNamingIt) {
   auto emitter = RoboVizEmitter::open({"not-an-ip", 32769});
   ASSERT_FALSE(emitter);

@@ -12,8 +12,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <future>
+#include <iterator>
 #include <sstream>
 #include <thread>
 
@@ -206,12 +208,15 @@ class ServeProcess {
     readPorts();
   }
   ~ServeProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGTERM);
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
+    stop();
     if (out_ >= 0) ::close(out_);
+  }
+  void stop() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
   }
   [[nodiscard]] int agentPort() const { return agentPort_; }
 
@@ -245,40 +250,58 @@ nlohmann::json readJson(const std::filesystem::path& p) {
   return nlohmann::json::parse(in, nullptr, false);
 }
 
+// What a client cannot know: kicks, shots, passes and possession are counted from the
+// server's events (touches, last touch), which are not on the agent wire. The server's log
+// stands in for them: it holds every state they are computed from.
+nlohmann::json withoutServerEvents(nlohmann::json result) {
+  for (const char* side : {"left", "right"}) {
+    for (const char* key : {"kicks", "shots", "passes", "possession"}) result[side].erase(key);
+  }
+  return result;
+}
+
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 TEST(MatchConnect, OverTcpToServeItIsTheEmbeddedMatchOfTheSameSeed) {
   const auto dir = test::scratchDir("match_connect");
-  ServeProcess serve({"--seed", "11"});
+  ServeProcess serve({"--seed", "11", "--log", (dir / "serve.log").string()});
   ASSERT_GT(serve.agentPort(), 0) << "serve did not start";
   const std::string common = " --seed 11 --seconds 6 --left scorpius --right baseline";
   const CliRun tcp = scorpius("match --connect 127.0.0.1:" + std::to_string(serve.agentPort()) +
-                              common + " --result-json " + (dir / "tcp.json").string());
+                              common + " --result-json " + (dir / "tcp.json").string() +
+                              " --traces " + (dir / "tcp.traces").string());
   ASSERT_EQ(tcp.exitCode, 0) << tcp.output;
-  const CliRun local =
-      scorpius("match --no-render" + common + " --result-json " + (dir / "local.json").string());
+  serve.stop();  // closes its log
+  const CliRun local = scorpius(
+      "match --no-render" + common + " --result-json " + (dir / "local.json").string() + " --log " +
+      (dir / "local.log").string() + " --traces " + (dir / "local.traces").string());
   ASSERT_EQ(local.exitCode, 0) << local.output;
-  const auto a = readJson(dir / "tcp.json"), b = readJson(dir / "local.json");
+  auto a = readJson(dir / "tcp.json");
+  const auto b = readJson(dir / "local.json");
   ASSERT_FALSE(a.is_discarded());
   ASSERT_FALSE(b.is_discarded());
-  EXPECT_DOUBLE_EQ(a["game_time_s"].get<double>(), b["game_time_s"].get<double>());
+  EXPECT_EQ(a["server"], "127.0.0.1:" + std::to_string(serve.agentPort()));
+  a.erase("server");
+  // Everything else is equal to the last bit: score, game time, cycles and every player's
+  // strategy in every cycle (the shares are the fingerprint of ~3000 decisions per team).
+  EXPECT_EQ(a, withoutServerEvents(b)) << a.dump(1) << "\n" << b.dump(1);
   EXPECT_GE(a["game_time_s"].get<double>(), 6.0);
-  EXPECT_EQ(a["cycles"], b["cycles"]);
-  for (const char* side : {"left", "right"}) {
-    EXPECT_EQ(a[side]["name"], b[side]["name"]);
-    EXPECT_EQ(a[side]["goals"], b[side]["goals"]) << side;
-    // Every player's strategy in every cycle: the fingerprint of the decisions. The left
-    // team's shares differ by a few decisions out of ~3000 (counted in a different cycle at
-    // the handshake, under investigation), so they are compared to 0.01.
-    for (const char* s : {"Danger", "Careful", "Attack", "GoodToGoal"}) {
-      EXPECT_NEAR(a[side]["strategy_share"][s].get<double>(),
-                  b[side]["strategy_share"][s].get<double>(), 0.01)
-          << side << " " << s;
-    }
-  }
-  EXPECT_GT(b["left"]["strategy_share"]["Careful"].get<double>() +
-                b["left"]["strategy_share"]["Attack"].get<double>() +
-                b["left"]["strategy_share"]["Danger"].get<double>() +
-                b["left"]["strategy_share"]["GoodToGoal"].get<double>(),
-            0.99);
+  EXPECT_GT(b["left"]["strategy_share"]["Attack"].get<double>(), 0.0);
+  EXPECT_GT(b["left"]["kicks"].get<int>() + b["right"]["kicks"].get<int>(), 0);
+  // The same decisions written to the same trace records, byte for byte.
+  const std::string tcpTraces = fileBytes(dir / "tcp.traces");
+  EXPECT_FALSE(tcpTraces.empty());
+  EXPECT_TRUE(tcpTraces == fileBytes(dir / "local.traces"));
+  // The server's log starts with the embedded match's log, byte for byte; it goes on after
+  // our agents left (serve runs until stopped).
+  const std::string served = fileBytes(dir / "serve.log");
+  const std::string embedded = fileBytes(dir / "local.log");
+  ASSERT_GT(embedded.size(), 100000u);
+  ASSERT_GE(served.size(), embedded.size());
+  EXPECT_TRUE(served.compare(0, embedded.size(), embedded) == 0);
 }
 
 TEST(TeamCommand, PlaysAgainstServeAndSendsTracesOverUdpAndToAFile) {
@@ -334,6 +357,55 @@ TEST(TeamCommand, NoServerIsOneLineNamingItAndExitOne) {
   EXPECT_NE(r.output.find("127.0.0.1:" + std::to_string(closedPort)), std::string::npos)
       << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1);
+}
+
+// --profile: the real 0.7.3 sphere profile makes each agent ask a stock server for the project's
+// scene by its absolute path (simulation.md section 8), as its first message on the wire.
+TEST(TeamCommand, AProfileGivesTheAbsoluteSceneOfItsBody) {
+  Listener server;
+  const std::string profile =
+      std::string(SCORPIUS_SOURCE_DIR) + "/assets/profiles/rcssserver3d-0.7.3-sphere.json";
+  auto run = std::async(std::launch::async, [&] {
+    return scorpius("team --players 1 --silence 1 --port " + std::to_string(server.port) +
+                    " --profile " + profile);
+  });
+  const int peer = server.accept();
+  ASSERT_GE(peer, 0);
+  char head[4];
+  ASSERT_EQ(::recv(peer, head, sizeof head, MSG_WAITALL), 4);
+  const std::size_t n = (std::size_t{static_cast<unsigned char>(head[0])} << 24) |
+                        (std::size_t{static_cast<unsigned char>(head[1])} << 16) |
+                        (std::size_t{static_cast<unsigned char>(head[2])} << 8) |
+                        static_cast<unsigned char>(head[3]);
+  ASSERT_LT(n, 4096u);
+  std::string first(n, '\0');
+  ASSERT_EQ(::recv(peer, first.data(), n, MSG_WAITALL), static_cast<ssize_t>(n));
+  ::close(peer);
+  const CliRun r = run.get();
+  EXPECT_EQ(r.exitCode, 1) << r.output;  // the server went away
+  const auto scene = std::filesystem::absolute(std::string(SCORPIUS_SOURCE_DIR) +
+                                               "/assets/scenes/sphere-agent.rsg");
+  ASSERT_TRUE(std::filesystem::exists(scene));
+  EXPECT_EQ(first.rfind("(scene " + scene.string() + ")", 0), 0u) << first;
+}
+
+TEST(TeamCommand, ABadProfileIsOneLineNamingTheFileAndKeyAndExitTwo) {
+  const auto dir = test::scratchDir("team_profile");
+  std::string json = fileBytes(std::string(SCORPIUS_SOURCE_DIR) +
+                               "/assets/profiles/rcssserver3d-0.7.3-sphere.json");
+  const auto at = json.find("\"steps\": 10");
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, 11, "\"steps\": \"ten\"");
+  const auto bad = dir / "bad-profile.json";
+  std::ofstream(bad) << json;
+  for (const std::string& file : {bad.string(), (dir / "missing.json").string()}) {
+    const CliRun r = scorpius("team --port 1 --profile " + file);
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find("--profile: " + file), std::string::npos) << r.output;
+  }
+  EXPECT_NE(scorpius("team --port 1 --profile " + bad.string()).output.find("kick.steps"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -139,5 +139,22 @@ TEST(FrameSink, IndexLinesStayValidJsonForAnyText) {
   EXPECT_EQ(json["cycle"], 7);
 }
 
+// drain() returns once every frame so far is on disk and indexed, and the sink keeps going.
+TEST(FrameSink, DrainWaitsForEverySubmittedFrameAndKeepsTheSinkOpen) {
+  const fs::path dir = freshDir("sink-drain");
+  auto sink = FrameSink::create(options(dir, 2, 2));
+  ASSERT_TRUE(sink.ok()) << sink.error().message;
+  for (std::uint64_t round = 0; round < 3; ++round) {
+    for (std::uint64_t i = 0; i < 5; ++i) {
+      ASSERT_TRUE((*sink)->submit(solid(static_cast<std::uint8_t>(i)), cycle(round * 5 + i)).ok());
+    }
+    ASSERT_TRUE((*sink)->drain().ok());
+    EXPECT_EQ(readIndex(dir).size(), (round + 1) * 5);
+    EXPECT_TRUE(fs::exists(dir / FrameSink::fileNameFor(round * 5 + 4)));
+  }
+  ASSERT_TRUE((*sink)->finish().ok());
+  EXPECT_TRUE((*sink)->drain().ok());  // nothing left to wait for
+}
+
 }  // namespace
 }  // namespace scorpius::render

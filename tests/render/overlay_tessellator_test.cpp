@@ -41,7 +41,7 @@ TEST_F(Tessellation, ConeFanSpansItsAngleAtItsLength) {
   tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
   ASSERT_EQ(batch.ranges().size(), 1U);
   EXPECT_EQ(batch.ranges()[0].mode, static_cast<GLenum>(GL_TRIANGLES));  // the fan as a list
-  const auto& v = batch.vertices();
+  const auto& v = batch.vertices(Space::World);
   ASSERT_EQ(v.size() % 3, 0U);
   for (std::size_t i = 0; i < v.size(); i += 3) {  // every triangle starts at the apex
     EXPECT_FLOAT_EQ(v[i].x, 2.0f);
@@ -89,6 +89,35 @@ TEST_F(Tessellation, ConsecutiveCommandsOfOneStyleShareADrawCall) {
   EXPECT_EQ(batch.ranges()[3].count, 3);  // drawn after the lines, as listed
 }
 
+// World and screen ranges are drawn in separate passes, so a screen label between two world
+// outlines (the areas layer: outline, label, outline, label...) must not split either pass.
+TEST_F(Tessellation, ScreenCommandsInBetweenDoNotSplitWorldRanges) {
+  DrawList list;
+  for (int i = 0; i < 3; ++i) {
+    list.setSpace(Space::World);
+    list.addLine(V(i, 0, 0), V(i, 1, 0), {1, 1, 1, 1}, 1.5f);
+    list.setSpace(Space::Screen);
+    list.addText(V(10.0 * i, 10, 0), "7", {1, 1, 1, 1}, 12.0f);
+  }
+  list.setSpace(Space::World);
+  list.addDisc(V(0, 0, 0), 1.0, {1, 0, 0, 0.5f});            // triangles: a new world range
+  list.addLine(V(0, 0, 0), V(2, 0, 0), {1, 1, 1, 1}, 1.5f);  // after the disc: another one
+  tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
+  ASSERT_EQ(batch.ranges().size(), 4U);
+  const auto& r = batch.ranges();
+  EXPECT_EQ(r[0].space, Space::World);
+  EXPECT_EQ(r[0].count, 3 * 2);  // the three lines, one draw call
+  EXPECT_EQ(r[1].space, Space::Screen);
+  EXPECT_EQ(r[1].count, 3 * 6);  // the three labels, one draw call
+  EXPECT_EQ(r[2].mode, static_cast<GLenum>(GL_TRIANGLES));
+  EXPECT_EQ(r[3].mode, static_cast<GLenum>(GL_LINES));
+  EXPECT_EQ(r[3].first, 3 * 2 + r[2].count);  // world vertices in command order
+  EXPECT_EQ(batch.vertices(Space::Screen).size(), 3U * 6U);
+  // The first line's vertices come first, the disc's hub right after the three lines.
+  EXPECT_FLOAT_EQ(batch.vertices(Space::World)[0].x, 0.0f);
+  EXPECT_FLOAT_EQ(batch.vertices(Space::World)[4].x, 2.0f);
+}
+
 TEST_F(Tessellation, WorldCirclesGetAsManySegmentsAsTheyArePixelsInRadius) {
   const auto segmentsOf = [&](double radius_m) {
     DrawList list;
@@ -108,9 +137,10 @@ TEST_F(Tessellation, CentredTextIsCentredOnItsAnchor) {
   list.setSpace(Space::Screen);
   list.addText(V(400, 300, 0), "Goal", {1, 1, 1, 1}, 20.0f, TextAnchor::Centre);
   tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
-  ASSERT_EQ(batch.vertices().size(), 4U * 6U);  // one quad per glyph
+  ASSERT_EQ(batch.vertices(Space::Screen).size(), 4U * 6U);  // one quad per glyph
+  EXPECT_TRUE(batch.vertices(Space::World).empty());
   float minX = 1e9f, maxX = -1e9f, minY = 1e9f, maxY = -1e9f;
-  for (const auto& v : batch.vertices()) {
+  for (const auto& v : batch.vertices(Space::Screen)) {
     minX = std::min(minX, v.x), maxX = std::max(maxX, v.x);
     minY = std::min(minY, v.y), maxY = std::max(maxY, v.y);
   }
@@ -125,8 +155,8 @@ TEST_F(Tessellation, WorldTextIsPlacedAtItsProjectedPoint) {
   tessellateOverlays(list, camera, {1280, 720}, *fonts, batch);
   const auto centre = projectToScreen(camera, {1280, 720}, Eigen::Vector3f::Zero());
   ASSERT_TRUE(centre);
-  ASSERT_FALSE(batch.vertices().empty());
-  EXPECT_NEAR(batch.vertices()[0].x, centre->x(), 8.0f);
+  ASSERT_FALSE(batch.vertices(Space::Screen).empty());
+  EXPECT_NEAR(batch.vertices(Space::Screen)[0].x, centre->x(), 8.0f);
   EXPECT_EQ(batch.ranges()[0].space, Space::Screen);
 }
 

@@ -38,8 +38,14 @@ void Chart::axes() {
     const double x = f_.xmin + i * f_.xtick;
     c_.line(px(x), y0, px(x), y1, kGrid);
     c_.line(px(x), y1, px(x), y1 + 5, kAxis);
+    if (!f_.xcategories.empty()) continue;
     const std::string s = number(x);
     c_.text(static_cast<int>(px(x)) - c_.textWidth(s, kFont) / 2, y1 + 20, s, kFont, kAxis);
+  }
+  for (std::size_t i = 0; i < f_.xcategories.size(); ++i) {
+    const std::string& s = f_.xcategories[i];
+    const double middle = px(f_.xmin + static_cast<double>(i) + 0.5);
+    c_.text(static_cast<int>(middle) - c_.textWidth(s, kFont) / 2, y1 + 20, s, kFont, kAxis);
   }
   const int ny = static_cast<int>(std::floor((f_.ymax - f_.ymin) / f_.ytick + 1e-9));
   for (int i = 0; i <= ny; ++i) {

@@ -15,6 +15,9 @@ struct ChartFrame {
   double xmin = 0.0, xmax = 1.0, ymin = 0.0, ymax = 1.0;
   double xtick = 0.1, ytick = 0.1;
   std::string title, xlabel, ylabel;
+  // Bar charts: when set, the x axis names category i under the middle of [xmin + i, xmin + i + 1]
+  // instead of numbering the ticks (the numbers would sit on the bars' boundaries).
+  std::vector<std::string> xcategories;
 };
 
 struct LegendItem {

@@ -48,6 +48,23 @@ ChartFrame passFrame(int left, const std::string& title) {
   return f;
 }
 
+// A curve figure over the ball's x in the team frame (own goal at -15), 640 px wide.
+ChartFrame ballXFrame(double ymax, double ytick, const std::string& title,
+                      const std::string& ylabel) {
+  ChartFrame f;
+  f.width_px = 640;
+  f.xmin = -15;
+  f.xmax = 15;
+  f.xtick = 2.5;
+  f.ymin = 0;
+  f.ymax = ymax;
+  f.ytick = ytick;
+  f.title = title;
+  f.xlabel = "ball x in the team frame (m), own goal at -15";
+  f.ylabel = ylabel;
+  return f;
+}
+
 }  // namespace
 
 Status passSurfaceFigure(const FigureContext& ctx, PassTypeEngine& pass, const std::string& file) {
@@ -83,18 +100,10 @@ Status passSurfaceFigure(const FigureContext& ctx, PassTypeEngine& pass, const s
 
 Status strategyCurveFigure(const FigureContext& ctx, StrategyEngine& strategy,
                            const std::string& file) {
-  ChartFrame f;
-  f.width_px = 640;
-  f.xmin = -15;
-  f.xmax = 15;
-  f.xtick = 2.5;
-  f.ymin = 0;
-  f.ymax = 3.5;
-  f.ytick = 0.5;
-  f.title = "Strategy against ball position, per ball ownership (paper IV.B)";
+  const ChartFrame f =
+      ballXFrame(3.5, 0.5, "Strategy against ball position, per ball ownership (paper IV.B)",
+                 "Strategy: 0 Danger  1 Careful  2 Attack  3 GoodToGoal");
   const int legendSpace = 290;
-  f.xlabel = "ball x in the team frame (m), own goal at -15";
-  f.ylabel = "Strategy: 0 Danger  1 Careful  2 Attack  3 GoodToGoal";
   PngCanvas canvas(f.left_px + f.width_px + legendSpace, f.top_px + f.height_px + 60, kWhite,
                    ctx.fontPath);
   Chart chart(canvas, f);
@@ -116,18 +125,10 @@ Status strategyCurveFigure(const FigureContext& ctx, StrategyEngine& strategy,
 
 Status positioningFigure(const FigureContext& ctx, PositioningEngine& positioning,
                          const std::string& file) {
-  ChartFrame f;
-  f.width_px = 640;
-  f.xmin = -15;
-  f.xmax = 15;
-  f.xtick = 2.5;
-  f.ymin = 0;
-  f.ymax = 10;
-  f.ytick = 1;
-  f.title = "Fig. 9  distance kept to the ball, per role (half back bold)";
+  const ChartFrame f =
+      ballXFrame(10, 1, "Fig. 9  distance kept to the ball, per role (half back bold)",
+                 "distance to the ball (m)");
   const int legendSpace = 150;
-  f.xlabel = "ball x in the team frame (m), own goal at -15";
-  f.ylabel = "distance to the ball (m)";
   PngCanvas canvas(f.left_px + f.width_px + legendSpace, f.top_px + f.height_px + 60, kWhite,
                    ctx.fontPath);
   Chart chart(canvas, f);

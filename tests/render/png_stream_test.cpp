@@ -1,0 +1,150 @@
+// encodePng's own row path (None and Up, png_rows.h): the zlib stream must be the one libpng's
+// png_write_image makes with the same settings, byte for byte, and decode to the same pixels,
+// on real rendered frames (the Nao capture goldens) and on odd sizes.
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <csetjmp>
+#include <cstring>
+#include <filesystem>
+
+#include "render/png_writer.h"
+
+namespace scorpius::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The concatenated payload of every IDAT chunk, whatever the chunking: the zlib stream.
+std::vector<std::uint8_t> zlibStream(const std::vector<std::uint8_t>& png) {
+  std::vector<std::uint8_t> stream;
+  std::size_t at = 8;  // after the signature
+  while (at + 12 <= png.size()) {
+    const std::uint32_t length = (std::uint32_t{png[at]} << 24) |
+                                 (std::uint32_t{png[at + 1]} << 16) |
+                                 (std::uint32_t{png[at + 2]} << 8) | png[at + 3];
+    if (std::memcmp(&png[at + 4], "IDAT", 4) == 0) {
+      stream.insert(stream.end(), png.begin() + static_cast<std::ptrdiff_t>(at + 8),
+                    png.begin() + static_cast<std::ptrdiff_t>(at + 8 + length));
+    }
+    at += 12 + length;
+  }
+  return stream;
+}
+
+// The deflate data of the zlib stream, after its 2-byte header, which must be valid. The
+// header is left out of the comparison because for images under 16 KiB libpng declares a
+// smaller window in it (the deflate data are the same: the whole image fits either window).
+std::vector<std::uint8_t> idatStream(const std::vector<std::uint8_t>& png) {
+  std::vector<std::uint8_t> stream = zlibStream(png);
+  if (stream.size() < 2) return {};
+  EXPECT_EQ(stream[0] & 0x0F, 8);                    // CM = deflate
+  EXPECT_EQ((stream[0] * 256 + stream[1]) % 31, 0);  // FCHECK
+  return {stream.begin() + 2, stream.end()};
+}
+
+void appendBytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + length);
+}
+
+// The reference: libpng's own row API, one filter, the alpha stripped by png_set_filler, the
+// zlib settings encodePng documents (level, memLevel 6).
+bool libpngRows(png_structp png, png_infop info, const Image& image, int level, int filter,
+                png_bytepp rows, std::vector<std::uint8_t>& out) {
+  if (setjmp(png_jmpbuf(png))) return false;  // NOLINT(cert-err52-cpp): libpng's contract
+  png_set_write_fn(png, &out, appendBytes, nullptr);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, level);
+  png_set_compression_mem_level(png, 6);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
+  png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+std::vector<std::uint8_t> referencePng(const Image& image, int level, int filter) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  std::vector<png_bytep> rows;
+  for (int y = 0; y < image.height; ++y) {
+    rows.push_back(const_cast<png_bytep>(image.rgba.data() + image.pixelOffset(0, y)));
+  }
+  std::vector<std::uint8_t> out;
+  const bool ok = libpngRows(png, info, image, level, filter, rows.data(), out);
+  png_destroy_write_struct(&png, &info);
+  EXPECT_TRUE(ok);
+  return out;
+}
+
+Image pattern(int w, int h) {
+  Image image{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4U)};
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+    image.rgba[i] = static_cast<std::uint8_t>((i * 2654435761U) >> 13);  // all byte values
+  }
+  return image;
+}
+
+fs::path tmpFile(const std::string& name) {
+  const fs::path dir = fs::path(SCORPIUS_BINARY_DIR) / "render-test-tmp" / "png-stream";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void expectSameRgb(const Image& decoded, const Image& source) {
+  ASSERT_EQ(decoded.width, source.width);
+  ASSERT_EQ(decoded.height, source.height);
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < source.rgba.size(); ++i) {
+    if (i % 4 != 3 && decoded.rgba[i] != source.rgba[i]) ++different;
+  }
+  EXPECT_EQ(different, 0U);
+}
+
+TEST(PngStream, RealFramesGiveLibpngsStreamAndTheSamePixels) {
+  const fs::path goldens = fs::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render";
+  for (const char* name :
+       {"nao_msg299_broadcast.png", "nao_msg120_top.png", "spheres_kickoff_goal-left.png"}) {
+    SCOPED_TRACE(name);
+    auto frame = decodePng(goldens / name);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    for (const auto& [filter, libpngFilter] :
+         {std::pair{PngFilter::Up, PNG_FILTER_UP}, std::pair{PngFilter::None, PNG_FILTER_NONE}}) {
+      auto png = encodePng(*frame, PngOptions{3, filter});
+      ASSERT_TRUE(png.ok()) << png.error().message;
+      EXPECT_EQ(idatStream(*png), idatStream(referencePng(*frame, 3, libpngFilter)));
+      ASSERT_TRUE(writeFileAtomically(tmpFile("frame.png"), *png, false).ok());
+      auto decoded = decodePng(tmpFile("frame.png"));
+      ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+      expectSameRgb(*decoded, *frame);
+    }
+  }
+}
+
+// Widths around the 4-pixel step of the row packer (and 1, where libpng also drops Sub-like
+// filters), a single row (libpng turns Up off there), every byte value.
+TEST(PngStream, OddSizesMatchLibpngAndRoundTrip) {
+  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 5}, std::pair{2, 3}, std::pair{3, 1},
+                             std::pair{5, 4}, std::pair{7, 9}, std::pair{67, 31}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const Image image = pattern(w, h);
+    for (const int level : {0, 3, 9}) {
+      SCOPED_TRACE("level " + std::to_string(level));
+      auto png = encodePng(image, PngOptions{level, PngFilter::Up});
+      ASSERT_TRUE(png.ok()) << png.error().message;
+      EXPECT_EQ(idatStream(*png), idatStream(referencePng(image, level, PNG_FILTER_UP)));
+      ASSERT_TRUE(writeFileAtomically(tmpFile("odd.png"), *png, false).ok());
+      auto decoded = decodePng(tmpFile("odd.png"));
+      ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+      expectSameRgb(*decoded, image);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace scorpius::render
