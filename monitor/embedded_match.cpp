@@ -7,6 +7,7 @@ namespace {
 
 std::vector<std::unique_ptr<protocol::AgentPort>> connectPlayers(sim::MatchServer& server) {
   std::vector<std::unique_ptr<protocol::AgentPort>> ports;
+  ports.reserve(11);
   for (int i = 0; i < 11; ++i) ports.push_back(server.connectInProcess());
   return ports;
 }

@@ -52,15 +52,21 @@ struct WriteStructs {
   ~WriteStructs() { png_destroy_write_struct(&png, &info); }
 };
 
+// An 8-bit RGB file of the image's size written into out. Called after the caller's setjmp:
+// libpng may jump out of it back there.
+void startRgbFile(const WriteStructs& s, const Image& image, std::vector<std::uint8_t>& out) {
+  png_set_write_fn(s.png, &out, appendToVector, flushNothing);
+  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+}
+
 // libpng reports errors by longjmp, so this function holds no objects with destructors between
 // setjmp and the calls that may jump.
 bool encodeRows(WriteStructs& s, const Image& image, const PngOptions& options, png_bytepp rows,
                 std::vector<std::uint8_t>& out) {
   if (setjmp(png_jmpbuf(s.png))) return false;  // NOLINT(cert-err52-cpp): libpng's contract
-  png_set_write_fn(s.png, &out, appendToVector, flushNothing);
-  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  startRgbFile(s, image, out);
   png_set_compression_level(s.png, options.level);
   png_set_compression_mem_level(s.png, kZlibMemLevel);
   png_set_filter(s.png, PNG_FILTER_TYPE_BASE, filterFlags(options.filter));
@@ -78,10 +84,7 @@ constexpr std::size_t kIdatChunk = std::size_t{64} * 1024;
 bool writeChunks(WriteStructs& s, const Image& image, const std::vector<std::uint8_t>& zlibStream,
                  std::vector<std::uint8_t>& out) {
   if (setjmp(png_jmpbuf(s.png))) return false;  // NOLINT(cert-err52-cpp): libpng's contract
-  png_set_write_fn(s.png, &out, appendToVector, flushNothing);
-  png_set_IHDR(s.png, s.info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  startRgbFile(s, image, out);
   png_write_info(s.png, s.info);
   for (std::size_t at = 0; at < zlibStream.size(); at += kIdatChunk) {
     png_write_chunk(s.png, reinterpret_cast<png_const_bytep>("IDAT"), zlibStream.data() + at,

@@ -183,7 +183,9 @@ Status checkNoUnknownKeys(const nlohmann::json& root, const std::vector<Entry>& 
     auto [prefix, node] = stack.back();
     stack.pop_back();
     for (const auto& [k, v] : node->items()) {
-      const std::string name = prefix.empty() ? k : prefix + "." + k;
+      std::string name = prefix;
+      if (!name.empty()) name += '.';
+      name += k;
       if (k == "comment" || known.count(name)) continue;
       if (!v.is_object()) return keyError(source, name, "unknown key");
       stack.push_back({name, &v});

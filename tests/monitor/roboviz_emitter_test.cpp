@@ -52,6 +52,16 @@ const DecisionTrace& tracedPlayer(Side side, int unum) {
   return none;
 }
 
+// Polls until the receiver has counted `datagrams` or 5 s passed; false when a poll failed.
+bool drainUntil(RoboVizReceiver& receiver, std::uint64_t datagrams) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (receiver.counters().datagrams < datagrams && std::chrono::steady_clock::now() < deadline) {
+    if (!receiver.poll()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 TEST(RoboVizEmitter, PrefixesAreZeroPaddedAndTheSwapIsTheSpecsWorkedBytes) {
   EXPECT_EQ(roboVizPlayerPrefix({Side::Left, 7}), "L.07.");
   EXPECT_EQ(roboVizPlayerPrefix({Side::Right, 11}), "R.11.");
@@ -78,6 +88,7 @@ TEST(RoboVizEmitter, WorldCommandsBecomeShapesInLayerSetsAndScreenOnesAreLeftOut
 
   const auto cmds = roboVizShapesOf(list, "L.01.");
   std::vector<RvShape> shapes;
+  shapes.reserve(cmds.size());
   for (const auto& c : cmds) shapes.push_back(std::get<RvShape>(c));
   // 1 line + 4 closed-polyline segments + 1 cone polygon + circle + disc polygon + annotation.
   ASSERT_EQ(shapes.size(), 9u);
@@ -161,12 +172,7 @@ TEST(RoboVizEmitter, SendsBothTeamsOverUdpToOurRoboVizReceiver) {
   const auto& sent = emitter->counters();
   EXPECT_EQ(sent.frames, 22u);
   EXPECT_EQ(sent.udp.failed, 0u);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (receiver.counters().datagrams < sent.udp.datagrams &&
-         std::chrono::steady_clock::now() < deadline) {
-    ASSERT_TRUE(receiver.poll());
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  ASSERT_TRUE(drainUntil(receiver, sent.udp.datagrams));
   EXPECT_EQ(receiver.counters().datagrams, sent.udp.datagrams);
   EXPECT_EQ(receiver.counters().droppedDatagrams, 0u);
   EXPECT_EQ(receiver.counters().oversize, 0u);
@@ -241,12 +247,7 @@ TEST(RoboVizEmitter, FramesOverTheRateAreDroppedWholeAndCounted) {
   EXPECT_EQ(sent.frames + sent.overRateFrames, 22u);
   EXPECT_LE(sent.udp.datagrams, 40u);
   EXPECT_GT(sent.overRateDatagrams, 0u);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (receiver.counters().datagrams < sent.udp.datagrams &&
-         std::chrono::steady_clock::now() < deadline) {
-    ASSERT_TRUE(receiver.poll());
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  ASSERT_TRUE(drainUntil(receiver, sent.udp.datagrams));
   EXPECT_EQ(receiver.counters().datagrams, sent.udp.datagrams);
   const protocol::RvVisible visible = receiver.sets().visible();
   EXPECT_EQ(visible.agentAnnotations.size(), sent.frames);  // every frame sent kept its swap

@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(SCORPIUS_BINARY_DIR) / "render-test-tmp" / name;
+  fs::path dir = fs::path(SCORPIUS_BINARY_DIR) / "render-test-tmp" / name;
   fs::remove_all(dir);
   return dir;
 }
@@ -37,7 +37,7 @@ FrameInfo cycle(std::uint64_t n) {
 }
 
 Image solid(std::uint8_t value) {
-  return Image{16, 9, std::vector<std::uint8_t>(16 * 9 * 4, value)};
+  return Image{16, 9, std::vector<std::uint8_t>(std::size_t{16} * 9 * 4, value)};
 }
 
 std::vector<nlohmann::json> readIndex(const fs::path& dir) {

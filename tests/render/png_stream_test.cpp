@@ -72,6 +72,7 @@ std::vector<std::uint8_t> referencePng(const Image& image, int level, int filter
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::vector<png_bytep> rows;
+  rows.reserve(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
     rows.push_back(const_cast<png_bytep>(image.rgba.data() + image.pixelOffset(0, y)));
   }
