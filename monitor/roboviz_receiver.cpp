@@ -101,22 +101,6 @@ Result<RoboVizReceiver> RoboVizReceiver::open(const UdpReceiverOptions& options)
   return RoboVizReceiver(std::move(*socket), options);
 }
 
-bool DatagramRateLimit::admit(double now_s) {
-  if (rate_ <= 0) return true;
-  if (!started_) {
-    started_ = true;
-    last_s_ = now_s;
-  }
-  if (now_s > last_s_) {
-    // The burst is one second's worth, but at least one datagram, so rates below 1/s work.
-    tokens_ = std::min(std::max(1.0, rate_), tokens_ + (now_s - last_s_) * rate_);
-    last_s_ = now_s;
-  }
-  if (tokens_ < 1) return false;
-  tokens_ -= 1;
-  return true;
-}
-
 Result<std::size_t> RoboVizReceiver::poll() {
   const auto now = std::chrono::steady_clock::now().time_since_epoch();
   return poll(std::chrono::duration<double>(now).count());

@@ -3,12 +3,14 @@
 // listens, roboviz-drawing-protocol.md section 7) here, decision traces in trace_receiver.h.
 // poll() style: no threads; the render loop calls poll() once per frame, then snapshot().
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "monitor/send_budget.h"
 #include "overlays/roboviz_scene.h"
 #include "protocol/roboviz_scene.h"
 #include "soccer/result.h"
@@ -51,20 +53,16 @@ struct UdpReceiverOptions {
   double maxDatagramsPerSecond = kDefaultMaxDatagramsPerSecond;
 };
 
-// A token bucket over caller-given times (seconds on any monotonic clock), so tests and log
-// playback decide time and the limit stays deterministic.
+// One datagram at a time through the sender's token bucket (send_budget.h), with a burst of one
+// second's worth but at least one datagram, so rates below 1/s work.
 class DatagramRateLimit {
  public:
-  explicit DatagramRateLimit(double perSecond)
-      : rate_(perSecond), tokens_(perSecond < 1 ? 1 : perSecond) {}
+  explicit DatagramRateLimit(double perSecond) : budget_(perSecond, std::max(1.0, perSecond)) {}
   // True when one more datagram fits the rate at time now_s.
-  bool admit(double now_s);
+  bool admit(double now_s) { return budget_.admit(1, now_s); }
 
  private:
-  double rate_;
-  double tokens_;
-  double last_s_ = 0;
-  bool started_ = false;
+  SendBudget budget_;
 };
 
 struct RoboVizCounters {

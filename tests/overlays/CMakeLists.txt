@@ -8,6 +8,7 @@ scorpius_test(overlays_tests
   SOURCES ${PROJECT_SOURCE_DIR}/tests/render/golden_support.cpp build_overlays_test.cpp roboviz_test.cpp trace_codec_test.cpp
           overlays_golden_test.cpp
           ${PROJECT_SOURCE_DIR}/monitor/roboviz_receiver.cpp
+          ${PROJECT_SOURCE_DIR}/monitor/send_budget.cpp
           ${PROJECT_SOURCE_DIR}/monitor/trace_receiver.cpp
           ${PROJECT_SOURCE_DIR}/tests/render/lsan_suppressions.cpp  # OSMesa's one-off state
   DEPS overlay_test_scene overlays protocol render render_io soccer)
