@@ -57,6 +57,7 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   if (left->name == right->name) right->name += "2";  // the server needs two team names
   c.left = std::move(left).value();
   c.right = std::move(right).value();
+  c.left.serverProfile = c.right.serverProfile = args.profile;  // the agents' body: that server's
   c.logPath = args.log;
   c.tracePath = args.traces;
   if (!args.roboviz.empty()) {

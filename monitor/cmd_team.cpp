@@ -73,6 +73,7 @@ Result<std::string> sceneFor(const TeamArgs& args, const std::string& assets) {
 Result<std::unique_ptr<agent::Team>> connectTeam(const TeamArgs& args, const std::string& scene) {
   auto config = parseTeamSpec(args.team, args.assets.empty() ? defaultAssetDir() : args.assets);
   if (!config) return Error{"--team: " + config.error().message};
+  config->serverProfile = args.profile;  // the kick, drive and catch of the server joined
   if (!args.name.empty()) config->name = args.name;
   config->pollTimeout = std::chrono::milliseconds(2);  // a percept is there or 20 ms away
   const Endpoint server{args.host, args.port};

@@ -2,20 +2,26 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 
 namespace scorpius::protocol {
 namespace {
 
 constexpr std::size_t kChunkBytes = 256 * 1024;
+constexpr std::size_t kMinChunkBytes = 4 * 1024;
 
-bool hasGzipMagic(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[2] = {0, 0};
-  in.read(reinterpret_cast<char*>(magic), 2);
-  return in.gcount() == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+// A small file gets a read chunk that just holds it: allocating and zeroing 256 KiB (and zlib's
+// 768 KiB of buffers) to read a few hundred bytes cost more than the reading. Files whose size
+// is unknown (pipes, devices) get the full chunk. For gzip the chunk bounds the compressed bytes
+// per read; longer decompressed lines grow the line buffer as in any file.
+std::size_t chunkBytesFor(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size >= kChunkBytes) return kChunkBytes;
+  return std::max(kMinChunkBytes, std::bit_ceil(static_cast<std::size_t>(size) + 1));
 }
 
 // Splits the leading "[...]" drawing groups of a RoboViz log line off the payload.
@@ -53,9 +59,12 @@ Result<SparkMonitorLogReader> SparkMonitorLogReader::open(const std::filesystem:
                  (errno != 0 ? std::strerror(errno) : "out of memory")};
   }
   r.file_.reset(f);
-  gzbuffer(f, kChunkBytes);
-  r.compressed_ = hasGzipMagic(path);
-  r.buffer_.resize(kChunkBytes);
+  r.chunk_ = chunkBytesFor(path);
+  gzbuffer(f, static_cast<unsigned>(r.chunk_));
+  // gzdirect looks at the first bytes through the stream already open (no second open of the
+  // file): 0 when they are the gzip magic, so the stream is inflated.
+  r.compressed_ = gzdirect(f) == 0;
+  r.buffer_.resize(r.chunk_);
   return r;
 }
 
@@ -69,7 +78,7 @@ Result<bool> SparkMonitorLogReader::fill() {
     end_ -= begin_;
     begin_ = 0;
   }
-  if (buffer_.size() - end_ < kChunkBytes / 2) buffer_.resize(buffer_.size() * 2);
+  if (buffer_.size() - end_ < chunk_ / 2) buffer_.resize(buffer_.size() * 2);
   const auto space = static_cast<unsigned>(buffer_.size() - end_);
   const int n = gzread(static_cast<gzFile>(file_.get()), buffer_.data() + end_, space);
   if (n < 0) {

@@ -37,6 +37,9 @@ class SparkMonitorLogReader {
   [[nodiscard]] bool compressed() const { return compressed_; }
   [[nodiscard]] std::uint64_t linesRead() const { return line_; }
   [[nodiscard]] const std::string& path() const { return path_; }
+  // Bytes of the line buffer: one read chunk (the file's size rounded up to a power of two, 4 KiB
+  // at least, 256 KiB at most) plus whatever the longest line so far needed.
+  [[nodiscard]] std::size_t bufferBytes() const { return buffer_.size(); }
 
  private:
   struct GzCloser {
@@ -53,6 +56,7 @@ class SparkMonitorLogReader {
   std::size_t end_ = 0;      // end of the valid bytes in buffer_
   std::size_t scanned_ = 0;  // bytes after begin_ known to hold no '\n'
   std::size_t maxLine_ = kDefaultMaxLogLineBytes;
+  std::size_t chunk_ = 0;  // bytes per read, chosen by open() from the file's size
   std::uint64_t line_ = 0;
   bool eof_ = false;
   bool skipping_ = false;  // discarding the rest of an over-long line

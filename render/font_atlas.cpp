@@ -116,6 +116,7 @@ FontAtlas::Atlas FontAtlas::build(int size_px, bool bold) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  atlas.coverage = Coverage{kAtlasWidth, height, std::move(pixels)};
   return atlas;
 }
 
@@ -125,6 +126,13 @@ const FontAtlas::Atlas& FontAtlas::atlasFor(float size_px, bool bold) {
   auto it = atlases_.find(key);
   if (it == atlases_.end()) it = atlases_.emplace(key, build(size, bold)).first;
   return it->second;
+}
+
+const FontAtlas::Coverage* FontAtlas::coverageOf(GLuint texture) const {
+  for (const auto& [key, atlas] : atlases_) {
+    if (atlas.texture == texture) return &atlas.coverage;
+  }
+  return nullptr;
 }
 
 Eigen::Vector2f FontAtlas::measure(std::string_view text, float size_px, bool bold) {

@@ -5,11 +5,13 @@
 // (rendering-stack.md 5).
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,6 +36,16 @@ class FontAtlas {
   // Width and height (ascender to descender) of `text` in pixels.
   Eigen::Vector2f measure(std::string_view text, float size_px, bool bold);
 
+  // The coverage texels (R8, rows top first) of the atlas uploaded as `texture`, kept so the
+  // CPU can draw glyph quads exactly as GL samples them (screen_compositor.h); nullptr when
+  // `texture` is not one of this atlas's.
+  struct Coverage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> texels;
+  };
+  [[nodiscard]] const Coverage* coverageOf(GLuint texture) const;
+
  private:
   struct Glyph {
     float advance = 0, left = 0, top = 0, width = 0, height = 0;
@@ -43,6 +55,7 @@ class FontAtlas {
     GLuint texture = 0;
     float ascender = 0, descender = 0;
     std::array<Glyph, 95> glyphs{};  // ASCII 32..126
+    Coverage coverage;
   };
   struct Faces;
   explicit FontAtlas(std::unique_ptr<Faces> faces);

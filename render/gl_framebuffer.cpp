@@ -1,5 +1,6 @@
 #include "render/gl_framebuffer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -97,7 +98,7 @@ void GlFramebuffer::restoreBackground() const {
   bindForDrawing();
 }
 
-void GlFramebuffer::readInto(Image& out) {
+void GlFramebuffer::readInto(Image& out, const std::function<void(Image&, int, int)>& afterRows) {
   if (multisampled_.fbo != 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, multisampled_.fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.fbo);
@@ -113,9 +114,14 @@ void GlFramebuffer::readInto(Image& out) {
   out.width = width_;
   out.height = height_;
   out.rgba.resize(scratch_.size());
-  for (int y = 0; y < height_; ++y) {  // GL rows run bottom-up; Image rows top-down
-    std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row,
-                scratch_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+  constexpr int kBandRows = 16;  // 80 KiB at 1280 px: stays in L2 until drawn over
+  for (int band = 0; band < height_; band += kBandRows) {
+    const int end = std::min(height_, band + kBandRows);
+    for (int y = band; y < end; ++y) {  // GL rows run bottom-up; Image rows top-down
+      std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row,
+                  scratch_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+    }
+    if (afterRows) afterRows(out, band, end);
   }
 }
 

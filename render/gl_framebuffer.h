@@ -3,6 +3,7 @@
 // framebuffer, which is not bit-identical to an FBO, rendering-stack.md 3). With MSAA it draws
 // into a 4-sample FBO and resolves into the single-sample one before reading back.
 
+#include <functional>
 #include <vector>
 
 #include "render/gl_api.h"
@@ -28,7 +29,9 @@ class GlFramebuffer {
   Status saveBackground();
   void restoreBackground() const;
   // Resolves (MSAA) and reads the frame back into `out`, rows top to bottom.
-  void readInto(Image& out);
+  // `afterRows(out, begin, end)`, when set, runs after each band of rows [begin, end) of `out`
+  // is filled, while those rows are in the cache (the CPU screen compositor).
+  void readInto(Image& out, const std::function<void(Image&, int, int)>& afterRows = {});
 
  private:
   GlFramebuffer() = default;

@@ -14,6 +14,7 @@
 #include "render/palette.h"
 #include "render/scene_instances.h"
 #include "render/scene_labels.h"
+#include "render/screen_compositor.h"
 #include "render/vertex_batch.h"
 
 namespace scorpius::render {
@@ -224,9 +225,18 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.overlayStream.draw(g.overlays, Space::World, g.unlit, vp);
   glDisable(GL_DEPTH_TEST);
   g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
-  g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
+  const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
+                         canCompositeScreenRanges(g.overlays, *g.fonts);
+  lastScreenOnCpu_ = cpuScreen;
+  if (!cpuScreen) g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
   glDepthMask(GL_TRUE);
-  g.framebuffer.readInto(out);
+  if (cpuScreen) {
+    ScreenCompositor compositor(g.overlays, *g.fonts);
+    g.framebuffer.readInto(
+        out, [&](Image& image, int begin, int end) { compositor.drawRows(image, begin, end); });
+  } else {
+    g.framebuffer.readInto(out);
+  }
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) return Error{"render: GL error 0x" + std::to_string(error)};
   return Ok{};

@@ -20,8 +20,13 @@ struct RenderOptions {
   int width = 1280;
   int height = 720;
   CameraKind camera = CameraKind::Broadcast;
-  bool msaa = false;               // 4x through a multisample FBO, about 3.7x the render time
-  std::filesystem::path assetDir;  // holds models/*.obj
+  bool msaa = false;  // 4x through a multisample FBO, about 3.7x the render time
+  // Screen-space overlays (panels, legend, every label's glyphs) blended on the CPU into the
+  // read-back image, the same pixels GL draws (render/screen_compositor.h) at a fraction of
+  // llvmpipe's fill cost. Off: drawn by GL (also with msaa, whose edges the CPU does not
+  // antialias).
+  bool cpuScreenOverlays = true;
+  std::filesystem::path assetDir;                                      // holds models/*.obj
   std::filesystem::path fontDir = "/usr/share/fonts/truetype/dejavu";  // fonts-dejavu-core
 };
 
@@ -40,6 +45,9 @@ class Renderer {
   Status renderInto(const Frame& frame, const DrawList& overlays, Image& out);
 
   void setCamera(CameraKind camera) { options_.camera = camera; }
+  // Whether the last frame's screen overlays were blended on the CPU (cpuScreenOverlays and
+  // every screen range drawable there) rather than drawn by GL.
+  [[nodiscard]] bool lastScreenOverlaysOnCpu() const { return lastScreenOnCpu_; }
   [[nodiscard]] const RenderOptions& options() const { return options_; }
 
  private:
@@ -47,6 +55,7 @@ class Renderer {
   Renderer(RenderOptions options, std::unique_ptr<Gpu> gpu);
   RenderOptions options_;
   std::unique_ptr<Gpu> gpu_;
+  bool lastScreenOnCpu_ = false;
 };
 
 }  // namespace scorpius::render

@@ -48,23 +48,43 @@ PassOpponentTrace checkOpponent(const PlayerBelief& o, const std::vector<PathPoi
                                 const PassTypeParams& type, double maxError, const AgentParams& p) {
   PassOpponentTrace out;
   out.opponent = o.id;
-  double worst = kNever_s;
-  for (const auto& pt : path) {
+  // travelTime(d) >= d / MaxSpeed, so a point whose bound cannot beat the least margin so far
+  // cannot with its exact time either (an exact prune, it changes no result). The point with
+  // the least bound goes first: the others then mostly fall to the prune.
+  const auto reachAt = [&](const PathPoint& pt) {
+    return p.players.opponentReach_m + type.E1_m + pt.along_m * std::tan(maxError);
+  };
+  const auto boundAt = [&](const PathPoint& pt) {
+    const double gap = std::max(0.0, (pt.p - o.pos_m).norm() - reachAt(pt));
+    return p.players.reaction_s + gap / p.body.maxSpeed_mps - pt.ballTime_s;
+  };
+  LeastMargin least{kNever_s};
+  const auto visit = [&](int k) {
+    const PathPoint& pt = path[static_cast<std::size_t>(k)];
+    if (pt.overhead || least.pruned(boundAt(pt), k)) return;
+    const double t =
+        p.players.reaction_s + playerTimeTo(o.pos_m, o.vel_mps, pt.p, reachAt(pt), p.body);
+    if (!least.improves(t - pt.ballTime_s, k)) return;
+    least = {t - pt.ballTime_s, k};
+    out.p_m = pt.p;
+    out.t_s = t;
+    out.t1_s = pt.ballTime_s;
+  };
+  int first = -1;
+  double firstBound = kNever_s;
+  for (int k = 0; k < static_cast<int>(path.size()); ++k) {
+    const PathPoint& pt = path[static_cast<std::size_t>(k)];
     if (pt.overhead) continue;
-    const double reach = p.players.opponentReach_m + type.E1_m + pt.along_m * std::tan(maxError);
-    // travelTime(d) >= d / MaxSpeed: when even that bound cannot beat the worst margin so far,
-    // the exact time cannot either (an exact prune, it changes no result).
-    const double gap = std::max(0.0, (pt.p - o.pos_m).norm() - reach);
-    if (p.players.reaction_s + gap / p.body.maxSpeed_mps - pt.ballTime_s >= worst) continue;
-    const double t = p.players.reaction_s + playerTimeTo(o.pos_m, o.vel_mps, pt.p, reach, p.body);
-    if (t - pt.ballTime_s < worst) {
-      worst = t - pt.ballTime_s;
-      out.p_m = pt.p;
-      out.t_s = t;
-      out.t1_s = pt.ballTime_s;
+    if (const double b = boundAt(pt); first < 0 || b < firstBound) {
+      first = k;
+      firstBound = b;
     }
   }
-  out.intercepts = worst <= 0.0;
+  if (first >= 0) visit(first);
+  for (int k = 0; k < static_cast<int>(path.size()); ++k) {
+    if (k != first) visit(k);
+  }
+  out.intercepts = least.value <= 0.0;
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "agent/decide/can_shoot_to_position.h"
 #include "agent/decide/time_models.h"
@@ -17,7 +18,7 @@ constexpr double kEnoughDt_s = 0.5;       // a target this safe is as good as an
 constexpr double kCentreWeight_s = 0.05;  // dt worth giving up for the middle of the goal
 constexpr double kAerialWeight_s = 0.05;  // dt worth giving up for a ground ball (no bar to miss)
 constexpr double kGoalieSearch_m = 4.0;   // an unnumbered keeper: the opponent this near the goal
-constexpr double kElevationStep_rad = 0.5 * kPi / 180.0;  // scan for the wanted height
+constexpr double kElevationTol_rad = 1e-12;  // the search stops here: far below the kick noise
 constexpr double kBallRadius_m =
     0.042;  // margin under the crossbar (the referee counts the centre)
 
@@ -31,9 +32,9 @@ const PlayerBelief* findGoalie(const WorldModel& wm) {
   return best;
 }
 
-double heightAt(const BallState& s, double distance_m, const AgentParams& p) {
-  const auto t = ball::timeToCover(s, distance_m, p.ballModel);
-  return t ? ball::predict(s, *t, p.ballModel).pos_m.z() : -1.0;
+double heightAt(const ball::Trajectory& path, double distance_m) {
+  const auto t = path.timeToCover(distance_m);
+  return t ? path.at(*t).pos_m.z() : -1.0;
 }
 
 // The goalie's horizontal reach of a ball at height z at point xy: its catch reach inside its
@@ -51,8 +52,9 @@ double goalieReachAt(const WorldModel& wm, const Eigen::Vector2d& xy, double z,
 
 // Fills Tg, Tb and dt from the path point where the goalie is soonest relative to the ball.
 void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const BallState& shot,
-                       double distance_m, ShootTargetTrace& t, const AgentParams& p) {
-  const auto tb = ball::timeToCover(shot, distance_m, p.ballModel);
+                       const ball::Trajectory& path, double distance_m, ShootTargetTrace& t,
+                       const AgentParams& p) {
+  const auto tb = path.timeToCover(distance_m);
   t.Tb_s = tb ? *tb + p.body.kickDelay_s : kNoGoalieTime_s;
   t.Tg_s = kNoGoalieTime_s;
   t.dt_s = t.Tg_s - (t.Tb_s + t.Tr_s);
@@ -63,9 +65,13 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
   t.goalie = goalie->id;
   const Eigen::Vector2d from = shot.pos_m.head<2>();
   const Eigen::Vector2d u = (t.shot.target_m - from).normalized();
-  // Up to a hundred questions to the same ball: its contacts are solved once (same doubles).
-  const ball::Trajectory path(shot, p.ballModel);
+  struct Point {
+    Eigen::Vector2d xy;
+    double tb_s, reach_m, bound_s;  // ball time, goalie reach, a lower bound of the margin
+  };
+  std::vector<Point> points;
   const int steps = std::max(1, static_cast<int>(std::ceil(distance_m / kPathStep_m)));
+  points.reserve(static_cast<std::size_t>(steps));
   for (int i = 1; i <= steps; ++i) {
     const double s = distance_m * i / steps;
     const auto tbi = path.timeToCover(s);
@@ -74,47 +80,62 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
     const double reach = goalieReachAt(wm, xy, path.at(*tbi).pos_m.z(), p);
     if (reach < 0.0) continue;
     const double tb_i = *tbi + p.body.kickDelay_s;
+    // travelTime(d) >= d / MaxSpeed, so no point below its bound can beat the least margin.
     const double gap = std::max(0.0, (xy - goalie->pos_m).norm() - reach);
-    if (p.players.reaction_s + gap / p.body.maxSpeed_mps - (tb_i + t.Tr_s) >= t.dt_s) continue;
-    const double tg_i =
-        p.players.reaction_s + playerTimeTo(goalie->pos_m, goalie->vel_mps, xy, reach, p.body);
-    const double dt_i = tg_i - (tb_i + t.Tr_s);
-    if (dt_i < t.dt_s) {
-      t.dt_s = dt_i;
-      t.Tg_s = tg_i;
-      t.Tb_s = tb_i;
-    }
+    points.push_back(
+        {xy, tb_i, reach, p.players.reaction_s + gap / p.body.maxSpeed_mps - (tb_i + t.Tr_s)});
+  }
+  LeastMargin least{t.dt_s};
+  const auto visit = [&](int k) {
+    const Point& q = points[static_cast<std::size_t>(k)];
+    if (least.pruned(q.bound_s, k)) return;
+    const double tg_i = p.players.reaction_s +
+                        playerTimeTo(goalie->pos_m, goalie->vel_mps, q.xy, q.reach_m, p.body);
+    const double dt_i = tg_i - (q.tb_s + t.Tr_s);
+    if (!least.improves(dt_i, k)) return;
+    least = {dt_i, k};
+    t.dt_s = dt_i;
+    t.Tg_s = tg_i;
+    t.Tb_s = q.tb_s;
+  };
+  const auto first =
+      std::min_element(points.begin(), points.end(),
+                       [](const Point& a, const Point& b) { return a.bound_s < b.bound_s; });
+  const int firstIndex = static_cast<int>(first - points.begin());
+  if (first != points.end()) visit(firstIndex);
+  for (int k = 0; k < static_cast<int>(points.size()); ++k) {
+    if (k != firstIndex) visit(k);
   }
 }
 
 // Field players on the path stop a ball lower than maxInterceptHeight where they stand; the
 // goalie is timed separately.
 bool clearsFieldPlayers(const WorldModel& wm, const PlayerBelief* goalie, const BallState& s,
-                        const Eigen::Vector2d& target, const AgentParams& p) {
+                        const ball::Trajectory& path, const Eigen::Vector2d& target,
+                        const AgentParams& p) {
   const Eigen::Vector2d from = s.pos_m.head<2>();
   const Eigen::Vector2d d = target - from;
   const double len = d.norm();
   if (len < 1e-9) return true;
   const Eigen::Vector2d u = d / len;
-  std::optional<ball::Trajectory> path;  // solved on the first player near the line
   for (const auto& o : wm.opponents) {
     if (&o == goalie) continue;
     const Eigen::Vector2d r = o.pos_m - from;
     const double along = r.dot(u);
     if (along <= 0.0 || along >= len) continue;
     if (std::abs(u.x() * r.y() - u.y() * r.x()) > p.players.opponentReach_m) continue;
-    if (!path) path.emplace(s, p.ballModel);
-    const auto t = path->timeToCover(along);
-    const double z = t ? path->at(*t).pos_m.z() : -1.0;
+    const auto t = path.timeToCover(along);
+    const double z = t ? path.at(*t).pos_m.z() : -1.0;
     if (z <= p.players.maxInterceptHeight_m) return false;
   }
   return true;
 }
 
 // "Shoot to position" for an aerial target: full power at the elevation that reaches height_m.
+// `path` gets the launched ball's trajectory, for the goalie timing and the bar check.
 ShootToPositionTrace aerialShot(const WorldModel& wm, const PlayerBelief* goalie,
                                 const Eigen::Vector2d& target, double height_m,
-                                const AgentParams& p) {
+                                std::optional<ball::Trajectory>& path, const AgentParams& p) {
   ShootToPositionTrace out;
   out.target_m = target;
   if (!wm.ball.known()) {
@@ -135,10 +156,11 @@ ShootToPositionTrace aerialShot(const WorldModel& wm, const PlayerBelief* goalie
   out.elevation_rad = *elev;
   out.power = p.body.maxKickForce;
   out.launchSpeed_mps = s.vel_mps.norm();
-  if (const auto t = ball::timeToCover(s, out.distance_m, p.ballModel)) {
-    out.arrivalSpeed_mps = ball::predict(s, *t, p.ballModel).vel_mps.head<2>().norm();
+  path.emplace(s, p.ballModel);
+  if (const auto t = path->timeToCover(out.distance_m)) {
+    out.arrivalSpeed_mps = path->at(*t).vel_mps.head<2>().norm();
   }
-  if (!clearsFieldPlayers(wm, goalie, s, target, p)) {
+  if (!clearsFieldPlayers(wm, goalie, s, *path, target, p)) {
     out.refusal = Refusal::TooSteep;  // the height that scores does not clear the players
     return out;
   }
@@ -147,11 +169,70 @@ ShootToPositionTrace aerialShot(const WorldModel& wm, const PlayerBelief* goalie
   return out;
 }
 
-bool underTheBar(const WorldModel& wm, const ShootToPositionTrace& shot, const AgentParams& p) {
-  const Eigen::Vector2d d = shot.target_m - wm.ballPos();
-  const BallState s = launchedBall(wm.ballPos(), std::atan2(d.y(), d.x()), shot.elevation_rad,
-                                   p.body.maxKickForce, p);
-  return heightAt(s, shot.distance_m, p) < wm.field.goalHeight_m - kBallRadius_m;
+// `path`: the full-power kick at the shot's elevation towards its target.
+bool underTheBar(const WorldModel& wm, const ShootToPositionTrace& shot,
+                 const ball::Trajectory& path) {
+  return heightAt(path, shot.distance_m) < wm.field.goalHeight_m - kBallRadius_m;
+}
+
+// A full-power kick's first flight towards a point distance_m away, as a function of the
+// elevation e. Linear drag keeps the axes apart, so on the flight's way to the line the model's
+// own formulas (ball_model.cpp flyFor) solve in closed form: with a = k d / (v cos e) the ball
+// is there at t = -ln(1 - a) / k, at height Z(e) = h0 + d tan e + (g / k^2) (a + ln(1 - a)).
+// Z is the model's height at the line as long as Z >= h0 (the flight has not come down
+// before it; z(t) is concave). dZ/de = (d / cos^2 e) (1 - (g d / v^2) tan e / (1 - a)), and
+// tan e / (1 - a) grows with e, so Z rises to one apex e* and falls after it.
+struct DirectFlight {
+  double distance_m;
+  double speed_mps;
+  const ball::BallModelParams& model;
+
+  [[nodiscard]] double a(double e) const {
+    return model.airDecay_per_s * distance_m / (speed_mps * std::cos(e));
+  }
+  // The elevation from which on the horizontal speed no longer carries the ball that far.
+  [[nodiscard]] double reach() const {
+    const double c = model.airDecay_per_s * distance_m / speed_mps;
+    return c < 1.0 ? std::acos(c) : 0.0;
+  }
+  [[nodiscard]] double height(double e) const {
+    const double k = model.airDecay_per_s;
+    const double ae = a(e);
+    return model.restHeight_m + distance_m * std::tan(e) +
+           model.gravity_mps2 / (k * k) * (ae + std::log1p(-ae));
+  }
+  [[nodiscard]] double slope(double e) const {
+    const double k = model.airDecay_per_s;
+    const double ae = a(e);
+    const double c = std::cos(e);
+    return distance_m / (c * c) - model.gravity_mps2 / (k * k) * ae * ae * std::tan(e) / (1.0 - ae);
+  }
+};
+
+// The largest e in [lo, hi] with holds(e), for a predicate that holds up to one point.
+template <typename Pred>
+double bisect(Pred holds, double lo, double hi) {
+  while (hi - lo > kElevationTol_rad) {
+    const double mid = 0.5 * (lo + hi);
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// Z(e) = height on [lo, hi], where Z rises from below height to at least height: Newton's
+// steps kept inside the shrinking bracket, bisection when a step would leave it.
+double risingRoot(const DirectFlight& f, double height, double lo, double hi) {
+  double e = hi;
+  for (int i = 0; i < 60 && hi - lo > kElevationTol_rad; ++i) {
+    const double r = f.height(e) - height;
+    (r >= 0.0 ? hi : lo) = e;
+    const double s = f.slope(e);
+    double next = s > 0.0 ? e - r / s : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - e) < kElevationTol_rad) return next;
+    e = next;
+  }
+  return hi;
 }
 
 double targetHeight(int level, const WorldModel& wm, const AgentParams& p) {
@@ -167,22 +248,17 @@ double targetHeight(int level, const WorldModel& wm, const AgentParams& p) {
 std::optional<double> elevationForHeight(const Eigen::Vector2d& ball,
                                          const Eigen::Vector2d& target_m, double height_m,
                                          const AgentParams& p) {
-  const Eigen::Vector2d d = target_m - ball;
-  const double dir = std::atan2(d.y(), d.x());
-  const double dist = d.norm();
-  double prevElev = 0.0;
-  double prevZ = heightAt(launchedBall(ball, dir, 0.0, p.body.maxKickForce, p), dist, p);
-  for (double e = kElevationStep_rad; e <= p.body.maxKickDegree_rad + 1e-9;
-       e += kElevationStep_rad) {
-    const double z = heightAt(launchedBall(ball, dir, e, p.body.maxKickForce, p), dist, p);
-    if (z >= height_m && prevZ < height_m && prevZ >= 0.0) {
-      // Linear between the two scanned elevations: 0.5 degree apart, well under the noise.
-      return prevElev + (e - prevElev) * (height_m - prevZ) / (z - prevZ);
-    }
-    prevElev = e;
-    prevZ = z;
-  }
-  return std::nullopt;
+  const DirectFlight f{(target_m - ball).norm(),
+                       p.body.kickSpeedPerPowerAir_mps * p.body.maxKickForce, p.ballModel};
+  const double eMax = p.body.maxKickDegree_rad;
+  // Never that far in flight, or no higher than a ground ball (that is no aerial target).
+  if (!(f.reach() > 0.0) || eMax <= 0.0 || height_m <= f.height(0.0)) return std::nullopt;
+  // Z rises up to its apex e* and falls after it; only its rising part is searched, so the
+  // answer is the lowest elevation, as the former upward scan found it.
+  double top = std::min(eMax, f.reach() * (1.0 - 1e-12));
+  if (f.slope(top) < 0.0) top = bisect([&](double e) { return f.slope(e) >= 0.0; }, 0.0, top);
+  if (f.height(top) < height_m) return std::nullopt;
+  return risingRoot(f, height_m, 0.0, top);
 }
 
 ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
@@ -202,21 +278,27 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
       t.height_m = z;
       const double y = n == 1 ? 0.0 : -half + 2.0 * half * i / (n - 1);
       const Eigen::Vector2d target{wm.field.halfLength(), y};
+      // One solved trajectory of the full-power kick answers every question below (the same
+      // doubles as the free functions of ball_model.h, so the verdicts do not change).
+      std::optional<ball::Trajectory> path;
       if (level == 0) {
         t.shot = canShootToPosition(wm, {target, p.shoot.shotArrivalSpeed_mps, true}, p);
       } else {
-        t.shot = aerialShot(wm, goalie, target, z, p);
+        t.shot = aerialShot(wm, goalie, target, z, path, p);
       }
-      if (t.shot.refusal != Refusal::NoBall && t.shot.refusal != Refusal::NotEvaluated) {
+      const bool launched =
+          t.shot.refusal != Refusal::NoBall && t.shot.refusal != Refusal::NotEvaluated;
+      if (launched) {
         const Eigen::Vector2d d = target - wm.ballPos();
         const double dir = std::atan2(d.y(), d.x());
         t.Tr_s = timeBehindBall(wm, dir, p);
         const BallState shot =
             launchedBall(wm.ballPos(), dir, t.shot.elevation_rad, p.body.maxKickForce, p);
-        timeAgainstGoalie(wm, goalie, shot, t.shot.distance_m, t, p);
+        if (!path) path.emplace(shot, p.ballModel);
+        timeAgainstGoalie(wm, goalie, shot, *path, t.shot.distance_m, t, p);
       }
       // A ball lifted over a player on the way may still be rising at the goal: over the bar.
-      if (t.shot.ok && !underTheBar(wm, t.shot, p)) {
+      if (t.shot.ok && launched && !underTheBar(wm, t.shot, *path)) {
         t.shot.ok = false;
         t.shot.refusal = Refusal::TooSteep;
       }

@@ -23,8 +23,12 @@ inline constexpr double kNoGoalieTime_s = 99.0;
 
 [[nodiscard]] ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p);
 
-// The kick elevation that brings a full-power kick from `ball` towards target_m (own frame)
-// over target_m at height_m (ball centre); nullopt when no elevation up to MaxKickDegree does.
+// The lowest kick elevation that brings a full-power kick from `ball` towards target_m (own
+// frame) over target_m at height_m (ball centre) on its first flight; nullopt when no
+// elevation up to MaxKickDegree does. Solved on the ball model's closed-form flight (rising
+// part of height-at-the-line against elevation), not scanned. A ball that bounces before the
+// line is no aerial target: the former 0.5-degree scan also took a later flight crossing the
+// line at that height (long shots, 13-18 m), which the model predicts far worse.
 [[nodiscard]] std::optional<double> elevationForHeight(const Eigen::Vector2d& ball,
                                                        const Eigen::Vector2d& target_m,
                                                        double height_m, const AgentParams& p);

@@ -25,7 +25,10 @@ double travelTime(double distance_m, const BodyParams& body, double v0_mps) {
     const double f = vT * t - (vT - v0) * tau * (1.0 - e) - distance_m;
     const double df = vT - (vT - v0) * e;
     if (df <= 1e-9) break;
-    t = std::max(0.0, t - f / df);
+    const double next = std::max(0.0, t - f / df);
+    // A fixed point repeats itself: the remaining steps would give the same bits.
+    if (next == t) break;
+    t = next;
   }
   return t;
 }

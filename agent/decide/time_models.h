@@ -38,4 +38,20 @@ namespace scorpius::agent {
 [[nodiscard]] double timeBehindBall(const WorldModel& wm, double direction_rad,
                                     const AgentParams& p);
 
+// The least margin over a path's points, the points visited in any order: ties go to the
+// lowest index, so the result is the one a forward scan keeping strict improvements finds.
+// With a lower bound per point, a point whose bound cannot improve is skipped unevaluated; the
+// makers visit the point with the least bound first so that the rest mostly are.
+struct LeastMargin {
+  double value;    // the margin to beat (a forward scan's starting value)
+  int index = -1;  // the point holding it; -1 for the starting value
+
+  [[nodiscard]] bool improves(double margin, int i) const {
+    return margin < value || (margin == value && index >= 0 && i < index);
+  }
+  [[nodiscard]] bool pruned(double lowerBound, int i) const {
+    return lowerBound > value || (lowerBound == value && !(index >= 0 && i < index));
+  }
+};
+
 }  // namespace scorpius::agent

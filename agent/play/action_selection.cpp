@@ -22,8 +22,8 @@ Refusal firstRefusal(const ShootTrace& s) {
 }  // namespace
 
 std::string_view playActionName(PlayAction a) {
-  constexpr std::array<std::string_view, 7> kNames = {"Shoot",     "Pass", "Dribble", "Clear",
-                                                      "Intercept", "Mark", "Position"};
+  constexpr std::array<std::string_view, 8> kNames = {"Shoot",     "Pass", "Dribble",  "Clear",
+                                                      "Intercept", "Mark", "Position", "Run"};
   return kNames[static_cast<std::size_t>(a)];
 }
 
@@ -35,6 +35,15 @@ Verdict checkShoot(const SelectionInputs& in) {
     return {true, fmt("dt %.2f s at target %.0f", t.dt_s, s.chosen)};
   }
   return {false, "no target with dt > 0: " + std::string(refusalName(firstRefusal(s)))};
+}
+
+Verdict checkPassToShooter(const SelectionInputs& in) {
+  if (!in.attackEnabled) return {false, "attacking passes switched off"};
+  const PassTrace& p = in.phase1.pass;
+  if (in.shotPassCandidate >= 0 && in.shotPassCandidate < static_cast<int>(p.candidates.size())) {
+    return {true, std::string(in.shotPassReason)};
+  }
+  return {false, std::string(in.shotPassReason)};
 }
 
 Verdict checkPass(const SelectionInputs& in) {
@@ -55,6 +64,17 @@ Verdict checkDribble(const SelectionInputs& in) {
   return {false, std::string(refusalName(d.refusal))};
 }
 
+Verdict checkShootAnyway(const SelectionInputs& in) {
+  if (!in.attackEnabled) return {false, "attacking shots switched off"};
+  if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};
+  const ShootTrace& s = in.phase1.shoot;
+  if (in.blockedShotTarget < 0 || in.blockedShotTarget >= static_cast<int>(s.targets.size())) {
+    return {false, "not GoodToGoal near their goal, or no target in reach"};
+  }
+  const auto& t = s.targets[static_cast<std::size_t>(in.blockedShotTarget)];
+  return {true, fmt("keeper slowest at target %.0f, dt %.2f s", in.blockedShotTarget, t.dt_s)};
+}
+
 Verdict checkClear(const SelectionInputs&) {
   return {true, "nothing better: clear the ball"};
 }
@@ -62,6 +82,12 @@ Verdict checkClear(const SelectionInputs&) {
 Verdict checkIntercept(const SelectionInputs& in) {
   if (in.nearestToBall) return {true, "our nearest player to the ball"};
   return {false, "a teammate is nearer the ball"};
+}
+
+Verdict checkRun(const SelectionInputs& in) {
+  if (!in.attackEnabled) return {false, "attacking runs switched off"};
+  if (in.hasRunSpot) return {true, "attack: wait at the finishing spot"};
+  return {false, "no finishing spot: not an attacker or ball short of the attacking third"};
 }
 
 Verdict checkMark(const SelectionInputs& in) {

@@ -1,11 +1,13 @@
 #pragma once
 // Phase 2 action selection (paper §IV, Fig. 10) as two ordered lists of named, pure checks
 // (style-by-example.md §7.4). With the ball: Shoot if a goal target has dt > 0, else Pass
-// (the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
-// dribble DM found the cone safe, else Clear. Without the ball: Intercept if we are our
-// team's nearest player to the ball (§IV.A), else Mark, else go to the strategic Position.
-// selectAction runs the list in order, records every check it tried and stops at the first
-// that applies.
+// (PassToShooter first for the full team: a receiver who will have a shot, attack_play.h;
+// then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
+// dribble DM found the cone safe, else ShootAnyway (full team, near their goal), else Clear.
+// Without the ball: Intercept if we are our team's nearest player to the ball (§IV.A), else Run
+// (the full team's attackers to their finishing spots, attack_play.h), else Mark, else go to the
+// strategic Position. selectAction runs the list in order, records every check it tried and stops
+// at the first that applies.
 
 #include <array>
 #include <string>
@@ -18,7 +20,16 @@
 
 namespace scorpius::agent {
 
-enum class PlayAction : std::uint8_t { Shoot, Pass, Dribble, Clear, Intercept, Mark, Position };
+enum class PlayAction : std::uint8_t {
+  Shoot,
+  Pass,
+  Dribble,
+  Clear,
+  Intercept,
+  Mark,
+  Position,
+  Run
+};
 
 [[nodiscard]] std::string_view playActionName(PlayAction a);
 
@@ -32,6 +43,12 @@ struct SelectionInputs {
   bool markingEnabled = true;
   bool indirectRestart = false;  // our kick-off or free kick: pass (or clear), never shoot
                                  // or dribble (no direct goal, no second touch)
+  // The full team's attacking pass (attack_play.h); off for the baseline.
+  bool attackEnabled = false;
+  int shotPassCandidate = -1;  // PassTrace candidate whose receiver would have a shot
+  std::string_view shotPassReason{};
+  bool hasRunSpot = false;     // an attacker's finishing spot applies (attack_play.h)
+  int blockedShotTarget = -1;  // GoodToGoal: the keeper's slowest target (ShootAnyway)
 };
 
 struct Verdict {
@@ -46,22 +63,28 @@ struct Check {
 };
 
 Verdict checkShoot(const SelectionInputs& in);
+Verdict checkPassToShooter(const SelectionInputs& in);
 Verdict checkPass(const SelectionInputs& in);
 Verdict checkDribble(const SelectionInputs& in);
+Verdict checkShootAnyway(const SelectionInputs& in);
 Verdict checkClear(const SelectionInputs& in);
 Verdict checkIntercept(const SelectionInputs& in);
+Verdict checkRun(const SelectionInputs& in);
 Verdict checkMark(const SelectionInputs& in);
 Verdict checkPosition(const SelectionInputs& in);
 
 // Fig. 10, in priority order.
-inline constexpr std::array<Check, 4> kWithBall{{
+inline constexpr std::array<Check, 6> kWithBall{{
     {"Shoot", PlayAction::Shoot, &checkShoot},
+    {"PassToShooter", PlayAction::Pass, &checkPassToShooter},
     {"Pass", PlayAction::Pass, &checkPass},
     {"Dribble", PlayAction::Dribble, &checkDribble},
+    {"ShootAnyway", PlayAction::Shoot, &checkShootAnyway},
     {"Clear", PlayAction::Clear, &checkClear},
 }};
-inline constexpr std::array<Check, 3> kWithoutBall{{
+inline constexpr std::array<Check, 4> kWithoutBall{{
     {"Intercept", PlayAction::Intercept, &checkIntercept},
+    {"Run", PlayAction::Run, &checkRun},
     {"Mark", PlayAction::Mark, &checkMark},
     {"Position", PlayAction::Position, &checkPosition},
 }};

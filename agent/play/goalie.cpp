@@ -55,11 +55,14 @@ GoalieAction selectGoalieAction(const GoalieInputs& in, std::vector<CheckTrace>&
 }
 
 Eigen::Vector2d guardPoint(const WorldModel& wm) {
-  const double x = -wm.field.halfLength() + kGuardDepth_m;
-  const double maxY = wm.field.goalWidth_m / 2.0 - kPostMargin_m;
-  if (!wm.ball.known()) return {x, 0.0};
-  const Eigen::Vector2d goal = wm.ownGoal();
-  const Eigen::Vector2d d = wm.ballPos() - goal;
+  if (!wm.ball.known()) return {-wm.field.halfLength() + kGuardDepth_m, 0.0};
+  return guardPointFor(wm.field, wm.ballPos());
+}
+
+Eigen::Vector2d guardPointFor(const FieldGeometry& field, const Eigen::Vector2d& ball) {
+  const double x = -field.halfLength() + kGuardDepth_m;
+  const double maxY = field.goalWidth_m / 2.0 - kPostMargin_m;
+  const Eigen::Vector2d d = ball - Eigen::Vector2d(-field.halfLength(), 0.0);
   // Where the line from the goal centre to the ball crosses x; a ball behind that line
   // (d.x small) gives the post on its side.
   const double y = d.x() > 1e-3 ? d.y() * kGuardDepth_m / d.x() : (d.y() >= 0 ? maxY : -maxY);

@@ -52,5 +52,9 @@ GoalieAction selectGoalieAction(const GoalieInputs& in, std::vector<CheckTrace>&
 // On the line 0.3 m in front of our goal line, at the y where the ball-to-goal-centre line
 // crosses it, kept inside the posts (own-side frame).
 [[nodiscard]] Eigen::Vector2d guardPoint(const WorldModel& wm);
+// The same spot for a known ball (own-side frame); the opponents' keeper guards the mirror
+// image, -guardPointFor(field, -ball), which the attack reads to time shots after a pass.
+[[nodiscard]] Eigen::Vector2d guardPointFor(const FieldGeometry& field,
+                                            const Eigen::Vector2d& ball);
 
 }  // namespace scorpius::agent

@@ -8,6 +8,7 @@
 #include "agent/decide/can_dribble.h"
 #include "agent/decide/find_opponent_to_mark.h"
 #include "agent/decide/shoot_to_goal.h"
+#include "agent/play/attack_play.h"
 #include "agent/play/goalie.h"
 #include "agent/play/set_play.h"
 #include "agent/skills/ball_skills.h"
@@ -21,6 +22,7 @@
 #include "agent/strategy/positioning.h"
 #include "agent/strategy/strategic_area.h"
 #include "agent/strategy/team_frame.h"
+#include "agent/strategy/team_strategy.h"
 #include "soccer/ball_model.h"
 
 namespace scorpius::agent {
@@ -87,6 +89,10 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
     s.home_m = area.home_m;
     const double keep = assets_.positioning.lookup(ball.pos_m.x()).forRole(slot.role);
     s.position_m = strategicPosition(s.area, s.home_m, ball.pos_m, keep);
+    // Attack and GoodToGoal: the attackers wait at their finishing spots.
+    if (d.value >= static_cast<double>(Strategy::Attack) - 0.5) {
+      s.runSpot = finishingSpot(wm.field, slot, ball.pos_m, params_.attack);
+    }
   } else {  // the previous version: a static formation, Careful for ever
     st.membership = {0.0, 1.0, 0.0, 0.0};
     st.chosen = static_cast<int>(Strategy::Careful);
@@ -189,22 +195,44 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   }
   const Phase1Inputs inputs = phase1Inputs(wm, s);
   Phase1Result r;  // only the decision makers the selection can consult this cycle
+  ShotPass shotPass;
+  int blockedShot = -1;
   if (hasBall) {
     r.shoot = shootToGoal(wm, p);
     r.pass = evaluatePasses(wm, inputs.choosePass, p);
     if (switches_.dribble) r.dribble = canDribble(wm, inputs.dribbleDirection_rad, p);
+    if (switches_.strategy && !r.shoot.ok) {
+      shotPass = findShotPass(wm, r.pass, p, params_.attack);
+      if (strategyFromValue(s.strategyValue) == Strategy::GoodToGoal) {
+        blockedShot = blockedShotTarget(wm, r.shoot, params_.attack);
+      }
+    }
   } else if (switches_.marking && !nearest) {
     r.mark = findOpponentToMark(wm, inputs.markArea, inputs.markMode, p);
   }
-  writePhase1Trace(trace, wm, r, p);
   const SelectionInputs in{wm,
                            r,
                            hasBall,
                            nearest,
                            switches_.dribble,
                            switches_.marking,
-                           isIndirectRestart(wm.playMode)};
-  const Selection sel = selectAction(in, trace.checks);
+                           isIndirectRestart(wm.playMode),
+                           switches_.strategy,
+                           shotPass.candidate,
+                           shotPass.reason,
+                           s.runSpot.has_value(),
+                           blockedShot};
+  std::vector<CheckTrace> checks;
+  const Selection sel = selectAction(in, checks);
+  // PassToShooter plays its own candidate, and the trace says so (overlays draw the chosen).
+  if (!checks.empty() && checks.back().name == "PassToShooter") r.pass.chosen = shotPass.candidate;
+  writePhase1Trace(trace, wm, r, p);
+  trace.checks.insert(trace.checks.end(), checks.begin(), checks.end());
+  // ShootAnyway kicks at its target; the trace keeps the DM's own verdict (no dt > 0).
+  if (!checks.empty() && checks.back().name == "ShootAnyway") {
+    r.shoot.ok = true;
+    r.shoot.chosen = blockedShot;
+  }
   trace.action = std::string(playActionName(sel.action));
   trace.reason = sel.reason;
   if (isKick(sel.action)) {
@@ -216,6 +244,8 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
     goTo(wm, interceptBall(wm, p, s.controllable_m).point_m, "Intercept", a, trace);
   } else if (sel.action == PlayAction::Mark && markOpponent(wm, r.mark, p, a, trace.skills)) {
     return;
+  } else if (sel.action == PlayAction::Run && s.runSpot) {
+    goTo(wm, *s.runSpot, "Run", a, trace);
   } else {
     goTo(wm, s.position_m, "Position", a, trace);
   }

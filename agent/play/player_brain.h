@@ -11,6 +11,7 @@
 
 #include "agent/decide/phase1.h"
 #include "agent/play/action_selection.h"
+#include "agent/play/attack_play.h"
 #include "agent/play/play_assets.h"
 #include "agent/skills/action.h"
 #include "agent/skills/kick_to_skill.h"
@@ -40,6 +41,7 @@ struct BrainParams {
   // The taker of an indirect restart keeps off the ball this long after his kick (a pass
   // reaches its receiver well within it).
   double indirectHold_s = 2.0;
+  AttackParams attack;
 };
 
 class PlayerBrain {
@@ -58,6 +60,7 @@ class PlayerBrain {
     FieldRect area;
     Eigen::Vector2d home_m = Eigen::Vector2d::Zero();
     Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+    std::optional<Eigen::Vector2d> runSpot;  // attack_play.h finishing spot, own frame
   };
 
   [[nodiscard]] Situation assess(const WorldModel& wm, DecisionTrace& trace) const;

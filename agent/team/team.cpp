@@ -17,6 +17,11 @@ Result<std::unique_ptr<Team>> Team::create(
   }
   auto assets = loadPlayAssets(config.assetDir, config.formation);
   if (!assets) return Error{who + ": " + assets.error().message};
+  if (!config.serverProfile.empty()) {  // the body of the server we play on (team_config.h)
+    auto body = loadBodyForServerProfile(config.serverProfile, assets.value().params.body);
+    if (!body) return Error{who + ": " + body.error().message};
+    assets.value().params.body = body.value();
+  }
   std::unique_ptr<Team> team(new Team(std::move(config), std::move(assets.value())));
   for (std::size_t i = 0; i < ports.size(); ++i) {
     const int unum = static_cast<int>(i) + 1;

@@ -30,10 +30,30 @@ struct TeamConfig {
   std::string assetDir = "assets";  // holds params/, formations/, fuzzy/
   std::string formation = "4_4_2";
   PlaySwitches switches;  // ablations; the baseline's are all off
+  // The server profile (assets/profiles/*.json) of the server we play on: its kick, drive,
+  // catch and pan-tilt replace agent.json's body (bodyForServerProfile). Empty: agent.json's
+  // body as it is (it describes the embedded profile).
+  std::string serverProfile;
   // How long step() waits for each player's percept: 0 for an in-process server that has
   // already delivered them; a few ms over TCP.
   std::chrono::milliseconds pollTimeout{0};
 };
+
+// The body an agent plays with on a server of this profile (the JSON text of
+// assets/profiles/*.json; `source` names it in errors), from agent.json's `base`:
+//   kick speeds per power   base x (forcePerPower_N x steps) / 0.232 (the embedded profile's
+//                           0.0232 N x 10 steps, for which agent.json's speeds were measured)
+//   maxKickForce            kick.maxPower;  maxKickDegree: base, at most kick.maxElevation_deg
+//   kickReach / catchReach  effectorRadius_m + ball radius 0.042 + kick / catch margin_m
+//   maxSpeed, time constant drive.accelPerPower_mps2 x maxPower / damping_per_s, 1 / damping
+//   catch area, pan, tilt   catch.areaDepth_m / areaHalfWidth_m, pantilt.maxDelta*_deg
+// (simspark-protocols.md 5.5.2-5.5.6: 0.7.3's 0.7 N gives 4.83 m/s per power on the ground.)
+[[nodiscard]] Result<BodyParams> bodyForServerProfile(std::string_view profileJson,
+                                                      std::string_view source,
+                                                      const BodyParams& base);
+// The same from a file; errors name the path.
+[[nodiscard]] Result<BodyParams> loadBodyForServerProfile(const std::string& path,
+                                                          const BodyParams& base);
 
 // The two teams as the issue defines them; both play the same formation and skills.
 [[nodiscard]] TeamConfig scorpiusTeam(std::string name, std::string assetDir);

@@ -1,9 +1,13 @@
 // bench_decide: decision time per agent per cycle, i.e. the full world-model update (parse the
 // perceptor message, update the estimator) plus every phase-1 decision maker (shoot to goal
 // with 7 targets, can pass to 10 teammates, can dribble, find opponent to mark). The baseline
-// measured in the same run is the world-model update alone. Ends with one JSON line.
+// measured in the same run is the world-model update alone. Wall-clock percentiles, and the
+// same cycles timed by the thread's CPU clock: on a shared machine the wall-clock tail is
+// preemption (a cycle that lost the core), which the CPU clock does not count. Ends with one
+// JSON line.
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -68,8 +72,16 @@ const Rig& rig() {
   return r;
 }
 
-double oneCycle(WorldEstimator& est, int i, bool decide) {
+double threadCpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+// Wall-clock microseconds of one cycle; cpu_us (when given) gets its thread CPU time.
+double oneCycle(WorldEstimator& est, int i, bool decide, double* cpu_us = nullptr) {
   const auto& r = rig();
+  const double cpu0 = cpu_us ? threadCpu_us() : 0.0;
   const auto start = std::chrono::steady_clock::now();
   auto parsed = protocol::parsePercept(r.texts[static_cast<std::size_t>(i) % r.texts.size()]);
   est.update(*parsed);
@@ -77,8 +89,10 @@ double oneCycle(WorldEstimator& est, int i, bool decide) {
     const Phase1Result res = runPhase1(est.model(), r.inputs, r.params);
     benchmark::DoNotOptimize(res);
   }
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-      .count();
+  const double wall =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  if (cpu_us) *cpu_us = threadCpu_us() - cpu0;
+  return wall;
 }
 
 void BM_WorldModelUpdate(benchmark::State& state) {
@@ -95,12 +109,22 @@ void BM_DecidePerAgentCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_DecidePerAgentCycle);
 
-std::pair<double, double> percentiles(bool decide, int cycles) {
+struct Percentiles {
+  double p50 = 0, p99 = 0, cpuP50 = 0, cpuP99 = 0;
+};
+
+Percentiles percentiles(bool decide, int cycles) {
   WorldEstimator est(rig().params, "Scorpius", 6);
-  std::vector<double> us;
-  for (int i = 0; i < cycles; ++i) us.push_back(oneCycle(est, i, decide));
+  std::vector<double> us, cpu;
+  for (int i = 0; i < cycles; ++i) {
+    double c = 0.0;
+    us.push_back(oneCycle(est, i, decide, &c));
+    cpu.push_back(c);
+  }
   std::sort(us.begin(), us.end());
-  return {us[us.size() / 2], us[us.size() * 99 / 100]};
+  std::sort(cpu.begin(), cpu.end());
+  const std::size_t mid = us.size() / 2, tail = us.size() * 99 / 100;
+  return {us[mid], us[tail], cpu[mid], cpu[tail]};
 }
 
 }  // namespace
@@ -114,8 +138,9 @@ int main(int argc, char** argv) {
   const auto full = percentiles(true, cycles);
   std::printf(
       "{\"bench\":\"decide\",\"cycles\":%d,\"p50_us\":%.2f,\"p99_us\":%.2f,"
+      "\"cpu_p50_us\":%.2f,\"cpu_p99_us\":%.2f,"
       "\"baseline\":\"world model update alone\",\"baseline_p50_us\":%.2f,"
       "\"baseline_p99_us\":%.2f,\"target_p99_us\":200}\n",
-      cycles, full.first, full.second, base.first, base.second);
+      cycles, full.p50, full.p99, full.cpuP50, full.cpuP99, base.p50, base.p99);
   return 0;
 }

@@ -3,7 +3,12 @@
 // (build + render on this thread, PNG encode + atomic write on a FrameSink worker, as the
 // monitor streams) with and without overlays, in alternating rounds so load drift hits both.
 // The target (issue 7) is the full pipeline with overlays at >= 90 % of the one without.
-// Usage: bench_overlays [--frames N] [--layers all|strategy,areas,...]. Ends with one line of JSON.
+// It also prints CPU time per frame (thread clock, less sensitive to the machine's load than
+// frames per second) of render and of PNG encode, without and with overlays.
+// Usage: bench_overlays [--frames N] [--layers all|strategy,areas,...] [--png DIR] (writes the
+// last frame without and with overlays as DIR/plain.png and DIR/overlays.png, to look at)
+// [--gl-screen on] (screen overlays drawn by GL instead of RenderOptions::cpuScreenOverlays).
+// Ends with one line of JSON.
 
 #include <algorithm>
 #include <chrono>
@@ -13,9 +18,12 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include "overlay_scene.h"
 #include "overlays/build_overlays.h"
 #include "render/frame_sink.h"
+#include "render/png_writer.h"
 #include "render/renderer.h"
 
 namespace {
@@ -33,6 +41,24 @@ Frame frameAt(const Frame& base, int i) {
   f.ball.pos_m.x() += 0.01 * (i % 50);
   f.game.time_s += 0.02 * i;
   return f;
+}
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Median thread CPU milliseconds of encodePng (the sink's default options) over `repeats` runs.
+double encodeCpuMs(const render::Image& image, int repeats) {
+  std::vector<double> ms;
+  for (int i = 0; i < repeats; ++i) {
+    const double c0 = threadCpuSeconds();
+    if (!render::encodePng(image)) std::exit(1);
+    ms.push_back(1e3 * (threadCpuSeconds() - c0));
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
 }
 
 double median(std::vector<double> values) {
@@ -79,9 +105,13 @@ double pipelineFps(const PipelineInputs& in, int first, int frames, bool withOve
 int main(int argc, char** argv) {
   int frames = 120;
   std::string layers = "all";
+  std::string pngDir;
+  bool glScreen = false;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--frames") frames = std::max(10, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--layers") layers = argv[i + 1];
+    if (std::string(argv[i]) == "--png") pngDir = argv[i + 1];
+    if (std::string(argv[i]) == "--gl-screen") glScreen = std::string(argv[i + 1]) == "on";
   }
   auto layerSet = overlays::parseLayers(layers);
   if (!layerSet) {
@@ -111,26 +141,44 @@ int main(int argc, char** argv) {
   ro.height = 720;
   ro.camera = render::CameraKind::Broadcast;
   ro.assetDir = SCORPIUS_ASSET_DIR;
+  ro.cpuScreenOverlays = !glScreen;
   auto renderer = render::Renderer::create(ro);
   if (!renderer) {
     std::fprintf(stderr, "bench_overlays: %s\n", renderer.error().message.c_str());
     return 1;
   }
-  render::Image image;
+  render::Image image, imageWith;
   Clock::duration plain{}, withOverlays{};
+  std::vector<double> cpuPlain, cpuWith;
   for (int i = 0; i < frames; ++i) {
     const Frame f = frameAt(base, i);
+    const double c0 = threadCpuSeconds();
     const auto t0 = Clock::now();
     if (!(*renderer)->renderInto(f, render::DrawList{}, image)) return 1;
     const auto t1 = Clock::now();
+    const double c1 = threadCpuSeconds();
     const render::DrawList list = overlays::buildOverlays(f, traces, {}, options, theme);
-    if (!(*renderer)->renderInto(f, list, image)) return 1;
+    if (!(*renderer)->renderInto(f, list, imageWith)) return 1;
     const auto t2 = Clock::now();
+    const double c2 = threadCpuSeconds();
     plain += t1 - t0;
     withOverlays += t2 - t1;
+    cpuPlain.push_back(c1 - c0);
+    cpuWith.push_back(c2 - c1);
   }
   const double fpsPlain = frames / seconds(plain), fpsOverlays = frames / seconds(withOverlays);
   const double ratio = fpsOverlays / fpsPlain;
+  const double renderMsPlain = 1e3 * median(cpuPlain), renderMsWith = 1e3 * median(cpuWith);
+  const double encodeMsPlain = encodeCpuMs(image, 9), encodeMsWith = encodeCpuMs(imageWith, 9);
+  if (!pngDir.empty()) {
+    for (const auto& [name, img] : {std::pair{"plain.png", &image}, {"overlays.png", &imageWith}}) {
+      auto bytes = render::encodePng(*img);
+      if (!bytes || !render::writeFileAtomically(std::filesystem::path(pngDir) / name, *bytes)) {
+        std::fprintf(stderr, "bench_overlays: cannot write %s in %s\n", name, pngDir.c_str());
+        return 1;
+      }
+    }
+  }
 
   // 3. The full pipeline, in 5 alternating rounds; medians.
   char dirTemplate[] = "/dev/shm/scorpius-bench-overlays-XXXXXX";
@@ -162,13 +210,20 @@ int main(int argc, char** argv) {
       "full pipeline (render + PNG encode on 1 sink worker): %.1f fps without overlays, %.1f fps "
       "with (%.0f %%, target 90 %%)\n",
       pipelinePlain, pipelineOverlays, 100.0 * pipelineRatio);
+  std::printf(
+      "CPU per frame (thread clock, medians): render %.2f ms without overlays, %.2f ms with; PNG "
+      "encode "
+      "%.2f ms without, %.2f ms with\n",
+      renderMsPlain, renderMsWith, encodeMsPlain, encodeMsWith);
   std::printf("load average (1 min) %.2f, %d frames\n", load, frames);
   std::printf(
       "{\"bench\":\"overlays\",\"build_us\":%.1f,\"commands\":%zu,\"fps_plain\":%.1f,"
       "\"fps_overlays\":%.1f,\"ratio\":%.3f,\"pipeline_fps_plain\":%.1f,"
       "\"pipeline_fps_overlays\":%.1f,\"pipeline_ratio\":%.3f,\"target_ratio\":0.9,"
-      "\"frames\":%d,\"load\":%.2f}\n",
+      "\"render_cpu_ms_plain\":%.2f,\"render_cpu_ms_overlays\":%.2f,\"encode_cpu_ms_plain\":%.2f,"
+      "\"encode_cpu_ms_overlays\":%.2f,\"screen_on_cpu\":%s,\"frames\":%d,\"load\":%.2f}\n",
       build_us, commands, fpsPlain, fpsOverlays, ratio, pipelinePlain, pipelineOverlays,
-      pipelineRatio, frames, load);
+      pipelineRatio, renderMsPlain, renderMsWith, encodeMsPlain, encodeMsWith,
+      (*renderer)->lastScreenOverlaysOnCpu() ? "true" : "false", frames, load);
   return 0;
 }

@@ -4,5 +4,6 @@
 scorpius_test(agent_team_tests
   SOURCES
     action_selection_test.cpp
+    attack_play_test.cpp
     match_test.cpp
   DEPS agent sim)

@@ -48,13 +48,18 @@ struct Selected {
   std::vector<CheckTrace> checks;
 };
 
+// The baseline's lists (attackEnabled false): the full team's attacking checks say
+// "switched off" and never apply; attack_play_test.cpp covers them switched on.
 Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool indirect = false) {
   const AgentParams p = shippedParams();
   Phase1Inputs in;
   in.markArea = {{-15, -10}, {15, 10}};
   Selected r;
   r.phase1 = runPhase1(wm, in, p);
-  const SelectionInputs si{wm, r.phase1, hasBall, nearest, true, true, indirect};
+  SelectionInputs si{.wm = wm, .phase1 = r.phase1};
+  si.hasBall = hasBall;
+  si.nearestToBall = nearest;
+  si.indirectRestart = indirect;
   r.selection = selectAction(si, r.checks);
   return r;
 }
@@ -85,13 +90,14 @@ TEST(ActionSelection, AnIndirectRestartIsPassedNeverShotOrDribbled) {
   const Selected r = select(wm, true, true, true);
   ASSERT_TRUE(r.phase1.shoot.ok);  // the shot itself would be free
   EXPECT_EQ(r.selection.action, PlayAction::Pass);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "Pass+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass+"}));
   EXPECT_NE(r.checks[0].reason.find("indirect"), std::string::npos) << r.checks[0].reason;
 
   const Selected alone = select(onTheBall({0.0, 0.0}, {0.3, 0.0}), true, true, true);
   ASSERT_TRUE(alone.phase1.dribble.ok);
   EXPECT_EQ(alone.selection.action, PlayAction::Clear);
-  EXPECT_EQ(names(alone.checks), (Names{"Shoot-", "Pass-", "Dribble-", "Clear+"}));
+  EXPECT_EQ(names(alone.checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
 }
 
 TEST(ActionSelection, BlockedShotFallsToAFreePass) {
@@ -104,7 +110,7 @@ TEST(ActionSelection, BlockedShotFallsToAFreePass) {
   ASSERT_FALSE(r.phase1.shoot.ok);
   ASSERT_GE(r.phase1.pass.chosen, 0);
   EXPECT_EQ(r.selection.action, PlayAction::Pass);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "Pass+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass+"}));
   EXPECT_NE(r.checks[0].reason.find("GoalieFaster"), std::string::npos) << r.checks[0].reason;
 }
 
@@ -115,7 +121,7 @@ TEST(ActionSelection, NoShotNoPassDribblesIntoFreeSpace) {
   ASSERT_FALSE(r.phase1.shoot.ok);
   ASSERT_TRUE(r.phase1.dribble.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Dribble);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "Pass-", "Dribble+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble+"}));
 }
 
 TEST(ActionSelection, HemmedInClears) {
@@ -128,7 +134,8 @@ TEST(ActionSelection, HemmedInClears) {
   const Selected r = select(wm, true);
   EXPECT_EQ(r.phase1.dribble.refusal, Refusal::OpponentInCone);
   EXPECT_EQ(r.selection.action, PlayAction::Clear);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "Pass-", "Dribble-", "Clear+"}));
+  EXPECT_EQ(names(r.checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
 }
 
 TEST(ActionSelection, WithoutTheBallNearestIntercepts) {
@@ -139,7 +146,7 @@ TEST(ActionSelection, WithoutTheBallNearestIntercepts) {
   // Not nearest, nobody to mark in the area: the strategic position.
   const Selected far = select(wm, false, false);
   EXPECT_EQ(far.selection.action, PlayAction::Position);
-  EXPECT_EQ(names(far.checks), (Names{"Intercept-", "Mark-", "Position+"}));
+  EXPECT_EQ(names(far.checks), (Names{"Intercept-", "Run-", "Mark-", "Position+"}));
 }
 
 TEST(ActionSelection, WithoutTheBallMarksAnUnmarkedOpponent) {
@@ -148,7 +155,7 @@ TEST(ActionSelection, WithoutTheBallMarksAnUnmarkedOpponent) {
   const Selected r = select(wm, false, false);
   ASSERT_TRUE(r.phase1.mark.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Mark);
-  EXPECT_EQ(names(r.checks), (Names{"Intercept-", "Mark+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Intercept-", "Run-", "Mark+"}));
 }
 
 TEST(Goalie, CatchesAMovingBallAndGuardsOtherwise) {

@@ -10,6 +10,7 @@
 
 #include "agent/team/team.h"
 #include "sim/match_server.h"
+#include "tests/sanitized_build.h"
 
 namespace scorpius::agent {
 namespace {
@@ -77,8 +78,9 @@ MatchOutcome playMatch(std::uint64_t seed, double gameSeconds, int players) {
 }
 
 TEST(Match, ElevenAgainstElevenPlaysDeterministically) {
-  const MatchOutcome a = playMatch(7, 40.0, 11);
-  const MatchOutcome b = playMatch(7, 40.0, 11);
+  const double seconds = test::matchSeconds(40.0, 15.0);
+  const MatchOutcome a = playMatch(7, seconds, 11);
+  const MatchOutcome b = playMatch(7, seconds, 11);
   for (const auto& line : a.log) ADD_FAILURE() << "server: " << line;
   EXPECT_EQ(a.agentsAtEnd, 22u);
   // Players actually play: both teams kick and the ball travels far beyond the kick-off spot.

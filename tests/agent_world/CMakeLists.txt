@@ -12,6 +12,8 @@ scorpius_test(agent_world_tests
     localisation_test.cpp
     skills_test.cpp
     shoot_heights_test.cpp
+    elevation_search_test.cpp
+    server_profile_body_test.cpp
   DEPS agent agent_world_fixtures)
 
 # Skills in the embedded simulation (links sim/, which agent/ itself never does).
@@ -20,6 +22,7 @@ scorpius_test(agent_world_sim_tests
     sim_harness.cpp
     sim_skills_test.cpp
     shooting_lab_test.cpp
+    team_profile_sim_test.cpp
   DEPS agent sim)
 
 # Reproduces the paper's Fig. 1 from the real monitor fixture: docs/figures/ball_prediction.png.

@@ -20,9 +20,12 @@ using scorpius::fuzz::check;
 
 constexpr std::size_t kMaxLine = 512;  // small, so over-long lines are common
 
+// A 4 KiB window (inputs are at most -max_len=4096 bytes) and a small hash table: the default
+// 32 KiB window and memLevel 8 made deflateInit2 allocate and zero 256 KiB per input, which
+// took longer than the reading under test. The stream is still ordinary gzip.
 std::vector<std::uint8_t> gzipped(const std::uint8_t* data, std::size_t size) {
   z_stream z{};
-  check(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) == Z_OK, "deflateInit2");
+  check(deflateInit2(&z, 6, Z_DEFLATED, 12 + 16, 2, Z_DEFAULT_STRATEGY) == Z_OK, "deflateInit2");
   std::vector<std::uint8_t> out(deflateBound(&z, size) + 32);
   z.next_in = const_cast<std::uint8_t*>(data);
   z.avail_in = static_cast<uInt>(size);

@@ -13,6 +13,7 @@
 #include "render/image_compare.h"
 #include "render/png_writer.h"
 #include "test_helpers.h"
+#include "tests/sanitized_build.h"
 
 namespace {
 
@@ -166,7 +167,8 @@ TEST(ContactSheet, TheEmbeddedMatchsGoalsAndPassesAreTheOnesItsStatisticsCount) 
   // seed and time: asking for event 99 makes it list how many there were.
   const fs::path dir = scorpius::test::scratchDir("sheet-count");
   const std::string seed = "--seed 1 ";
-  ASSERT_EQ(scorpius("match " + seed + "--seconds 20 --no-render --result-json " +
+  const std::string seconds = scorpius::test::kSanitizedBuild ? "8" : "20";
+  ASSERT_EQ(scorpius("match " + seed + "--seconds " + seconds + " --no-render --result-json " +
                      (dir / "r.json").string())
                 .exitCode,
             0);
@@ -180,8 +182,9 @@ TEST(ContactSheet, TheEmbeddedMatchsGoalsAndPassesAreTheOnesItsStatisticsCount) 
       passes += result[side]["passes"][type]["kicked"].get<int>();
     }
   }
-  const std::string sheet = "contact-sheet " + seed + "--search-seconds 20 --index 99 --size " +
-                            "64x36 --out " + (dir / "x.png").string() + " --event ";
+  const std::string sheet = "contact-sheet " + seed + "--search-seconds " + seconds +
+                            " --index 99 --size " + "64x36 --out " + (dir / "x.png").string() +
+                            " --event ";
   const CliRun g = scorpius(sheet + "goal");
   EXPECT_EQ(g.exitCode, 1);
   EXPECT_EQ(countIn(g.output, "has ", " goal event"), goals) << g.output;

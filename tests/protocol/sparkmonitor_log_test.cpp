@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 
 #include "fixture_replay.h"
 
@@ -222,6 +224,64 @@ TEST(SparkMonitorLogReader, OverLongLinesAreRefusedAndSkipped) {
   EXPECT_NE(first.error().message.find(":1: line longer than 1000 bytes"), std::string::npos);
   ASSERT_TRUE(*reader->next(rec));
   EXPECT_EQ(rec.payload, "((time 3))(RDS 0 1)()");
+}
+
+// The read chunk follows the file's size: the 474,528-byte fixture gets the full 256 KiB, its
+// last three records alone (about 1 KiB) get 4 KiB, and both read the same bytes.
+TEST(SparkMonitorLogReader, ASmallLogGetsASmallBufferAndTheSameRecords) {
+  const auto text = readTextFile(kLog);
+  ASSERT_TRUE(text.ok());
+  auto whole = SparkMonitorLogReader::open(kLog);
+  ASSERT_TRUE(whole.ok());
+  std::vector<std::string> payloads;
+  LogRecord rec;
+  while (*whole->next(rec)) payloads.emplace_back(rec.payload);
+  ASSERT_EQ(payloads.size(), 130u);
+  EXPECT_EQ(whole->bufferBytes(), std::size_t{256} * 1024);
+
+  std::size_t tail = text->size() - 1;  // the last three lines, each ending in '\n'
+  for (int i = 0; i < 3; ++i) tail = text->rfind('\n', tail - 1);
+  const auto path = scratch("tail3.log");
+  std::ofstream(path, std::ios::binary) << text->substr(tail + 1);
+  ASSERT_LT(std::filesystem::file_size(path), 4096u);
+  auto small = SparkMonitorLogReader::open(path);
+  ASSERT_TRUE(small.ok());
+  EXPECT_EQ(small->bufferBytes(), 4096u);
+  for (std::size_t i = 127; i < 130; ++i) {
+    ASSERT_TRUE(*small->next(rec));
+    EXPECT_EQ(rec.payload, payloads[i]) << "record " << i;
+  }
+  EXPECT_FALSE(*small->next(rec));
+  EXPECT_EQ(small->bufferBytes(), 4096u);
+}
+
+// A small gzip file can hold a line many times its chunk: the fixture's 130 records joined into
+// one 474 KB line compress to 38 KiB (a 64 KiB read chunk), and the line buffer grows until it
+// holds the line whole.
+TEST(SparkMonitorLogGzip, ALineFarLongerThanTheCompressedFileGrowsTheBuffer) {
+  const auto text = readTextFile(kLog);
+  ASSERT_TRUE(text.ok());
+  std::string joined = *text;
+  std::replace(joined.begin(), joined.end(), '\n', ' ');
+  const std::string last = "((time 3))(RDS 0 1)()";
+  const auto flat = scratch("joined.log");
+  std::ofstream(flat, std::ios::binary) << joined << "\n" << last << "\n";
+  const auto gz = scratch("joined.log.gz");
+  gzipFile(flat.string(), gz);
+  ASSERT_LT(std::filesystem::file_size(gz), std::size_t{128} * 1024);
+  auto reader = SparkMonitorLogReader::open(gz);
+  ASSERT_TRUE(reader.ok());
+  EXPECT_TRUE(reader->compressed());
+  const std::size_t chunk = reader->bufferBytes();
+  EXPECT_LT(chunk, std::size_t{256} * 1024);
+  LogRecord rec;
+  ASSERT_TRUE(*reader->next(rec));
+  EXPECT_EQ(rec.payload, joined);
+  EXPECT_GE(reader->bufferBytes(), joined.size());
+  ASSERT_TRUE(*reader->next(rec));
+  EXPECT_EQ(rec.line, 2u);
+  EXPECT_EQ(rec.payload, last);
+  EXPECT_FALSE(*reader->next(rec));
 }
 
 TEST(SparkMonitorLogReader, MissingFileIsAClearError) {

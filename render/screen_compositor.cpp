@@ -1,0 +1,296 @@
+#include "render/screen_compositor.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace scorpius::render {
+namespace {
+
+// llvmpipe's rasteriser works on vertices snapped to 1/256 px (FIXED_ORDER 8).
+constexpr std::int64_t kSubpixel = 256;
+constexpr std::int64_t kHalfPixel = kSubpixel / 2;
+
+std::int64_t snap(float v) {
+  return static_cast<std::int64_t>(std::llround(static_cast<double>(v) * kSubpixel));
+}
+
+// Floor division for the fixed-point grid (C++ division truncates towards zero).
+std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
+  return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0);
+}
+
+// Float colour to unorm8 as llvmpipe converts it: x * 255/256 added to 2^15, whose float ulp
+// is 1/256, so the addition rounds (to nearest, ties to even: 0.3 gives 76, not 77).
+unsigned toUnorm8(float v) {
+  const float scaled = std::clamp(v, 0.0f, 1.0f) * (255.0f / 256.0f);
+  const float rounded = scaled + 32768.0f;
+  return static_cast<unsigned>((rounded - 32768.0f) * 256.0f);
+}
+
+// a * b / 255 as llvmpipe's 8-bit blend multiplies (lp_build_mul_norm): t + t / 256, plus a
+// half, over 256; rounds to nearest except for a few ties.
+unsigned mul255(unsigned a, unsigned b) {
+  const unsigned t = a * b;
+  return (t + (t >> 8U) + 128U) >> 8U;
+}
+
+struct Source8 {
+  unsigned r = 0, g = 0, b = 0;
+};
+
+// glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ONE, ONE_MINUS_SRC_ALPHA) on one pixel.
+void blend(std::uint8_t* p, const Source8& s, unsigned a) {
+  if (a == 0) return;  // src * 0 + dst * 1 = dst
+  const unsigned keep = 255U - a;
+  p[0] = static_cast<std::uint8_t>(std::min(255U, mul255(s.r, a) + mul255(p[0], keep)));
+  p[1] = static_cast<std::uint8_t>(std::min(255U, mul255(s.g, a) + mul255(p[1], keep)));
+  p[2] = static_cast<std::uint8_t>(std::min(255U, mul255(s.b, a) + mul255(p[2], keep)));
+  p[3] = static_cast<std::uint8_t>(std::min(255U, a + mul255(p[3], keep)));
+}
+
+Source8 sourceOf(const UnlitVertex& v) {
+  return {toUnorm8(v.r), toUnorm8(v.g), toUnorm8(v.b)};
+}
+
+bool sameColour(const UnlitVertex& a, const UnlitVertex& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
+}
+
+bool samePoint(const UnlitVertex& a, const UnlitVertex& b) {
+  return a.x == b.x && a.y == b.y && a.u == b.u && a.v == b.v;
+}
+
+// The six vertices FontAtlas::appendText writes per glyph: (x0,y0) (x1,y0) (x1,y1) (x0,y0)
+// (x1,y1) (x0,y1) with the texel rectangle's corners, all of one colour.
+bool isGlyphQuad(const UnlitVertex* q) {
+  for (int i = 1; i < 6; ++i) {
+    if (!sameColour(q[0], q[i])) return false;
+  }
+  return samePoint(q[0], q[3]) && samePoint(q[2], q[4]) && q[1].y == q[0].y && q[1].x == q[2].x &&
+         q[5].x == q[0].x && q[5].y == q[2].y && q[1].v == q[0].v && q[1].u == q[2].u &&
+         q[5].u == q[0].u && q[5].v == q[2].v && q[0].x < q[2].x && q[0].y < q[2].y;
+}
+
+// First pixel whose centre is at or after `edge` (fixed point).
+std::int64_t firstPixelFrom(std::int64_t edge) {
+  return floorDiv(edge - kHalfPixel + kSubpixel - 1, kSubpixel);
+}
+// First pixel whose centre is after `edge`.
+std::int64_t firstPixelAfter(std::int64_t edge) {
+  return floorDiv(edge - kHalfPixel, kSubpixel) + 1;
+}
+
+// Rows [begin, end) of the image being drawn: the frame is composited in bands of rows just
+// after each band is read back, while it is still in the cache.
+struct Rows {
+  std::int64_t begin, end;
+};
+
+// A cheap test before any set-up, as every band asks every primitive: true when no pixel
+// centre of rows [begin, end) can lie within [minY, maxY] (one pixel of margin for snapping).
+bool outsideRows(float minY, float maxY, Rows rows) {
+  return maxY < static_cast<float>(rows.begin) - 1.0f || minY > static_cast<float>(rows.end) + 1.0f;
+}
+
+}  // namespace
+
+// Per-colour look-up tables, built once per colour and frame (a few dozen colours): the blend
+// of a constant colour as one result per destination value and channel, so a pixel is four
+// look-ups instead of eight multiplications; and a glyph colour's alpha per coverage texel.
+struct ScreenCompositor::Tables {
+  using Fill = std::array<std::array<std::uint8_t, 256>, 4>;
+  using Alpha = std::array<std::uint8_t, 256>;
+  std::vector<std::pair<UnlitVertex, Fill>> fills;
+  std::vector<std::pair<float, Alpha>> alphas;
+
+  const Fill& fill(const UnlitVertex& v) {
+    for (const auto& [key, table] : fills) {
+      if (sameColour(key, v)) return table;
+    }
+    const Source8 s = sourceOf(v);
+    const unsigned a = toUnorm8(v.a), keep = 255U - a;
+    const unsigned src[4] = {mul255(s.r, a), mul255(s.g, a), mul255(s.b, a), a};
+    Fill table{};
+    for (unsigned d = 0; d < 256; ++d) {
+      for (std::size_t c = 0; c < 4; ++c)
+        table[c][d] = static_cast<std::uint8_t>(std::min(255U, src[c] + mul255(d, keep)));
+    }
+    fills.emplace_back(v, table);
+    return fills.back().second;
+  }
+  const Alpha& glyphAlpha(float alpha) {
+    for (const auto& [key, table] : alphas) {
+      if (key == alpha) return table;
+    }
+    // The textured program's alpha: v_colour.a * texel, in float, then stored as unorm8.
+    Alpha table{};
+    for (unsigned t = 0; t < 256; ++t)
+      table[t] =
+          static_cast<std::uint8_t>(toUnorm8(alpha * (static_cast<float>(t) * (1.0f / 255.0f))));
+    alphas.emplace_back(alpha, table);
+    return alphas.back().second;
+  }
+};
+
+namespace {
+
+using Tables = ScreenCompositor::Tables;
+
+void drawGlyphQuad(const UnlitVertex* q, const FontAtlas::Coverage& atlas, Tables& tables,
+                   Rows rows, Image& image) {
+  if (outsideRows(q[0].y, q[2].y, rows)) return;
+  const std::int64_t fx0 = snap(q[0].x), fy0 = snap(q[0].y);
+  const std::int64_t fx1 = snap(q[2].x), fy1 = snap(q[2].y);
+  // Pixel centres in [x0, x1) x (y0, y1]: the two triangles' union under the fill rule.
+  const std::int64_t px0 = std::max<std::int64_t>(0, firstPixelFrom(fx0));
+  const std::int64_t px1 = std::min<std::int64_t>(image.width, firstPixelFrom(fx1));
+  const std::int64_t py0 = std::max<std::int64_t>(rows.begin, firstPixelAfter(fy0));
+  const std::int64_t py1 = std::min<std::int64_t>(rows.end, firstPixelAfter(fy1));
+  if (py0 >= py1) return;
+  const long tx0 = std::lround(q[0].u * static_cast<float>(atlas.width));
+  const long ty0 = std::lround(q[0].v * static_cast<float>(atlas.height));
+  const Source8 s = sourceOf(q[0]);
+  const Tables::Alpha& alphaOf = tables.glyphAlpha(q[0].a);
+  for (std::int64_t py = py0; py < py1; ++py) {
+    const std::int64_t ty = ty0 + floorDiv(py * kSubpixel + kHalfPixel - fy0, kSubpixel);
+    if (ty < 0 || ty >= atlas.height) continue;
+    const std::uint8_t* row = atlas.texels.data() + ty * atlas.width;
+    std::uint8_t* out = image.rgba.data() + image.pixelOffset(0, static_cast<int>(py));
+    // The texel column moves one per pixel from the first pixel's.
+    std::int64_t tx = tx0 + floorDiv(px0 * kSubpixel + kHalfPixel - fx0, kSubpixel);
+    for (std::int64_t px = px0; px < px1; ++px, ++tx) {
+      if (tx < 0 || tx >= atlas.width) continue;
+      blend(out + px * 4, s, alphaOf[row[tx]]);
+    }
+  }
+}
+
+struct FixedPoint {
+  std::int64_t x, y;
+};
+
+std::int64_t ceilDiv(std::int64_t a, std::int64_t b) {
+  return -floorDiv(-a, b);
+}
+
+// Pixels [begin, end) of a row; empty when begin >= end.
+struct Span {
+  std::int64_t begin, end;
+};
+
+// Edge a->b, interior on its positive side; a pixel centre exactly on it belongs to the
+// triangle when the edge is a left edge or a bottom one: llvmpipe's top-left rule in GL's
+// window coordinates, whose y runs up (measured: a rectangle from y 30.5 to 42.5 covers rows
+// 31..42 of the image).
+struct Edge {
+  std::int64_t dx, dy, c;
+  bool inclusive;
+  Edge(FixedPoint a, FixedPoint b)
+      : dx(b.x - a.x),
+        dy(b.y - a.y),
+        c(-(dx * a.y - dy * a.x)),
+        inclusive(dy < 0 || (dy == 0 && dx < 0)) {}
+  // The pixels of row `py` whose centres this edge covers, narrowing `span`. The edge
+  // function at pixel px's centre is A * px + B, so its bound is one exact integer division.
+  void clip(std::int64_t py, Span& span) const {
+    const std::int64_t cy = py * kSubpixel + kHalfPixel;
+    const std::int64_t a = -dy * kSubpixel, b = dx * cy - dy * kHalfPixel + c;
+    if (a > 0) {
+      span.begin = std::max(span.begin, inclusive ? ceilDiv(-b, a) : floorDiv(-b, a) + 1);
+    } else if (a < 0) {
+      span.end = std::min(span.end, inclusive ? floorDiv(b, -a) + 1 : ceilDiv(b, -a));
+    } else if (b < 0 || (b == 0 && !inclusive)) {
+      span.end = span.begin;
+    }
+  }
+};
+
+// One colour blended over a run of pixels through the fill tables.
+void blendSpan(std::uint8_t* p, std::int64_t count, const Tables::Fill& fill) {
+  for (std::int64_t i = 0; i < count; ++i, p += 4) {
+    p[0] = fill[0][p[0]];
+    p[1] = fill[1][p[1]];
+    p[2] = fill[2][p[2]];
+    p[3] = fill[3][p[3]];
+  }
+}
+
+void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVertex& vc,
+                  Tables& tables, Rows rows, Image& image) {
+  if (outsideRows(std::min({va.y, vb.y, vc.y}), std::max({va.y, vb.y, vc.y}), rows)) return;
+  FixedPoint a{snap(va.x), snap(va.y)}, b{snap(vb.x), snap(vb.y)}, c{snap(vc.x), snap(vc.y)};
+  const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (area == 0) return;  // degenerate: GL draws nothing
+  if (area < 0) std::swap(b, c);
+  const Edge e0(a, b), e1(b, c), e2(c, a);
+  const std::int64_t minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
+  const std::int64_t minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
+  const std::int64_t px0 = std::max<std::int64_t>(0, firstPixelFrom(minX));
+  const std::int64_t px1 = std::min<std::int64_t>(image.width, firstPixelFrom(maxX) + 1);
+  const std::int64_t py0 = std::max<std::int64_t>(rows.begin, firstPixelFrom(minY));
+  const std::int64_t py1 = std::min<std::int64_t>(rows.end, firstPixelFrom(maxY) + 1);
+  if (py0 >= py1 || toUnorm8(va.a) == 0) return;  // src * 0 + dst * 1 = dst
+  const Tables::Fill& fill = tables.fill(va);
+  for (std::int64_t py = py0; py < py1; ++py) {
+    Span span{px0, px1};
+    e0.clip(py, span);
+    e1.clip(py, span);
+    e2.clip(py, span);
+    if (span.begin >= span.end) continue;
+    blendSpan(
+        image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py)),
+        span.end - span.begin, fill);
+  }
+}
+
+}  // namespace
+
+bool canCompositeScreenRanges(const VertexBatch& batch, const FontAtlas& fonts) {
+  const auto& vertices = batch.vertices(Space::Screen);
+  for (const DrawRange& range : batch.ranges()) {
+    if (range.space != Space::Screen || range.count == 0) continue;
+    if (range.mode != GL_TRIANGLES) return false;
+    const UnlitVertex* v = vertices.data() + range.first;
+    if (range.texture != 0) {
+      if (fonts.coverageOf(range.texture) == nullptr || range.count % 6 != 0) return false;
+      for (GLsizei i = 0; i < range.count; i += 6) {
+        if (!isGlyphQuad(v + i)) return false;
+      }
+      continue;
+    }
+    if (range.count % 3 != 0) return false;
+    for (GLsizei i = 0; i < range.count; i += 3) {
+      if (!sameColour(v[i], v[i + 1]) || !sameColour(v[i], v[i + 2])) return false;
+    }
+  }
+  return true;
+}
+
+ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts)
+    : batch_(batch), fonts_(fonts), tables_(std::make_unique<Tables>()) {}
+
+ScreenCompositor::~ScreenCompositor() = default;
+
+void ScreenCompositor::drawRows(Image& image, int rowBegin, int rowEnd) {
+  const Rows rows{std::max(0, rowBegin), std::min(image.height, rowEnd)};
+  const auto& vertices = batch_.vertices(Space::Screen);
+  for (const DrawRange& range : batch_.ranges()) {
+    if (range.space != Space::Screen || range.count == 0) continue;
+    const UnlitVertex* v = vertices.data() + range.first;
+    if (range.texture != 0) {
+      const FontAtlas::Coverage& atlas = *fonts_.coverageOf(range.texture);
+      for (GLsizei i = 0; i + 6 <= range.count; i += 6)
+        drawGlyphQuad(v + i, atlas, *tables_, rows, image);
+      continue;
+    }
+    for (GLsizei i = 0; i + 3 <= range.count; i += 3)
+      drawTriangle(v[i], v[i + 1], v[i + 2], *tables_, rows, image);
+  }
+}
+
+}  // namespace scorpius::render

@@ -1,0 +1,52 @@
+#pragma once
+// Screen-space overlays drawn on the CPU into the read-back image, after the GL frame.
+//
+// Why: llvmpipe pays about 5-10 ns for each translucent pixel it fills (a blended colour or a
+// textured glyph quad), and the screen overlays (strategy panels, legend, ownership lines and
+// every label's glyph quads) are large translucent panels with text on them: about a third of
+// the overlay cost of a 720p frame. On the CPU the same blend is a few integer operations on a
+// pixel that is already in the cache after the row flip.
+//
+// The result is the frame GL would have drawn: the same triangles, covered by the same pixel
+// centres (vertices snapped to llvmpipe's 1/256 px grid, its top-left rule in GL's y-up
+// window coordinates, so a bottom edge of the image's rows is inside), the same colour
+// conversion and 8-bit blend (src * a + dst * (1 - a), alpha: a + dst_a * (1 - a)), in the
+// same order. Only what can be drawn exactly is accepted: triangle ranges of one colour per
+// triangle and glyph quads of the font atlas; anything else (wide lines on screen, colour
+// gradients) leaves the whole screen pass to GL.
+
+#include <memory>
+
+#include "render/font_atlas.h"
+#include "render/image.h"
+#include "render/vertex_batch.h"
+
+namespace scorpius::render {
+
+// True when every Screen range of `batch` is drawn exactly by ScreenCompositor.
+[[nodiscard]] bool canCompositeScreenRanges(const VertexBatch& batch, const FontAtlas& fonts);
+
+// Blends the Screen ranges of `batch`, in order, into an image (rows top first, as read
+// back), a band of rows at a time: the renderer draws each band just after copying it out of
+// the read-back buffer, while its cache lines are still warm (one pass over panels scattered
+// across the 3.7 MB image was mostly cache misses). Each pixel lies in one band, so the
+// blending order per pixel is the commands' order, as in one pass.
+class ScreenCompositor {
+ public:
+  ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts);
+  ~ScreenCompositor();
+  ScreenCompositor(const ScreenCompositor&) = delete;
+  ScreenCompositor& operator=(const ScreenCompositor&) = delete;
+
+  // Draws rows [rowBegin, rowEnd) of every Screen range into `image`.
+  void drawRows(Image& image, int rowBegin, int rowEnd);
+
+  struct Tables;  // per-colour blend tables, built on first use
+
+ private:
+  const VertexBatch& batch_;
+  const FontAtlas& fonts_;
+  std::unique_ptr<Tables> tables_;
+};
+
+}  // namespace scorpius::render
