@@ -44,3 +44,13 @@ target_sources(monitor PRIVATE statistics.cpp tournament_record.cpp tournament_p
   tournament_summary.cpp tournament_report.cpp tournament_processes.cpp cmd_tournament.cpp)
 # The RoboViz sender's datagram rate limit (whole frames).
 target_sources(monitor PRIVATE send_budget.cpp)
+# Every file that registers command-line options parses CLI11, a header-only library that costs
+# about 6 s of compile time per file; two unity groups parse it twice instead of 18 times (CI
+# time). Their file-local helpers must therefore have names distinct within the group.
+set(cli_group_a cmd_compare.cpp cmd_replay.cpp cmd_monitor.cpp cmd_dump.cpp cmd_serve.cpp
+  cmd_match.cpp cmd_team.cpp cmd_tournament.cpp)
+set(cli_group_b render_cli_options.cpp overlay_setup.cpp report_source.cpp report_render.cpp
+  video_writer.cpp cmd_snapshot.cpp cmd_contact_sheet.cpp cmd_video.cpp)
+set_source_files_properties(${cli_group_a} PROPERTIES UNITY_GROUP cli_a)
+set_source_files_properties(${cli_group_b} PROPERTIES UNITY_GROUP cli_b)
+set_target_properties(monitor PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

@@ -120,6 +120,31 @@ struct SayParams {
   int maxAlertOpponents = 3;     // fits 20 characters
 };
 
+// How a player plays the ball and keeps his orders (agent/play/player_brain.cpp).
+struct PlayParams {
+  double withBallDistance_m = 2.0;   // nearest and this close: play the ball (Fig. 10)
+  double beamTolerance_m = 0.2;      // beam again only when farther than this from the spot
+  double baselinePassError_m = 0.8;  // pass_type.fll "Medium": the Normal type's error
+  // A started kick keeps its order this long (or until done, or the ball moves off): the
+  // verdicts flip from cycle to cycle and a changing target would never be lined up.
+  int commitCycles = 150;
+  double commitBallShift_m = 0.5;
+  // The taker of an indirect restart keeps off the ball this long after his kick (a pass
+  // reaches its receiver well within it).
+  double indirectHold_s = 2.0;
+};
+
+// The full team's attacking play (agent/play/attack_play.h; the baseline has none of it).
+struct AttackParams {
+  double controlTime_s = 0.3;  // after the ball arrives, until the receiver can kick
+  double moveShare = 0.6;      // of MaxSpeed that a player starting from rest averages
+  double runFromX_m = 4.0;     // ball beyond this (own-side frame): attackers take their spots
+  double spotDepth_m = 2.5;    // the spot's distance from their goal line
+  double spotOffsetY_m = 1.5;  // and from the goal's centre line
+  // GoodToGoal, nothing better: shoot from this near their goal (0: off; it cost on 20 matches)
+  double shootAnyway_m = 0.0;
+};
+
 struct AgentParams {
   ball::BallModelParams ballModel;
   BodyParams body;
@@ -131,6 +156,8 @@ struct AgentParams {
   ClearParams clear;
   WorldParams world;
   SayParams say;
+  PlayParams play;
+  AttackParams attack;
 };
 
 // Reads assets/params/agent.json (or any file of that shape): an object of sections, each an

@@ -133,11 +133,38 @@ void addWorldAndSay(std::vector<Entry>& t, AgentParams& a) {
   t.push_back({"say", "maxAlertOpponents", &a.say.maxAlertOpponents, "opponents per alert"});
 }
 
+void addPlay(std::vector<Entry>& t, AgentParams& a) {
+  auto& p = a.play;
+  t.push_back({"play", "withBallDistance_m", &p.withBallDistance_m,
+               "nearest and this close to the ball: play it (paper Fig. 10)"});
+  t.push_back({"play", "beamTolerance_m", &p.beamTolerance_m, "beam again only when farther"});
+  t.push_back({"play", "baselinePassError_m", &p.baselinePassError_m,
+               "the baseline's one pass type error (pass_type.fll Medium)"});
+  t.push_back(
+      {"play", "commitCycles", &p.commitCycles, "a started kick keeps its order this long"});
+  t.push_back(
+      {"play", "commitBallShift_m", &p.commitBallShift_m, "or until the ball moves this far off"});
+  t.push_back({"play", "indirectHold_s", &p.indirectHold_s,
+               "an indirect restart's taker keeps off the ball this long"});
+  auto& k = a.attack;
+  t.push_back({"attack", "controlTime_s", &k.controlTime_s,
+               "PassToShooter: after the ball arrives, until the receiver can kick"});
+  t.push_back({"attack", "moveShare", &k.moveShare,
+               "share of MaxSpeed a player starting from rest averages"});
+  t.push_back({"attack", "runFromX_m", &k.runFromX_m,
+               "ball beyond this x (own frame): attackers take their finishing spots"});
+  t.push_back({"attack", "spotDepth_m", &k.spotDepth_m, "finishing spot: from their goal line"});
+  t.push_back({"attack", "spotOffsetY_m", &k.spotOffsetY_m, "and from the goal's centre line"});
+  t.push_back({"attack", "shootAnyway_m", &k.shootAnyway_m,
+               "GoodToGoal with nothing better: shoot from this near their goal (0: off)"});
+}
+
 std::vector<Entry> table(AgentParams& a) {
   std::vector<Entry> t;
   addBallAndBody(t, a);
   addDecisions(t, a);
   addWorldAndSay(t, a);
+  addPlay(t, a);
   return t;
 }
 

@@ -23,15 +23,6 @@
 
 namespace scorpius::agent {
 
-struct AttackParams {
-  double controlTime_s = 0.3;  // after the ball arrives, until the receiver can kick
-  double moveShare = 0.6;      // of MaxSpeed that a player starting from rest averages
-  double runFromX_m = 4.0;     // ball beyond this (own-side frame): attackers take their spots
-  double spotDepth_m = 2.5;    // the spot's distance from their goal line
-  double spotOffsetY_m = 1.5;  // and from the goal's centre line
-  double shootAnyway_m = 8.0;  // GoodToGoal, nothing better: shoot from this near their goal
-};
-
 struct ShotPass {
   int candidate = -1;  // index into PassTrace::candidates; -1: no receiver would have a shot
   double dt_s = 0.0;   // the receiver's best shot margin

@@ -52,8 +52,8 @@ bool isKick(PlayAction a) {
 
 }  // namespace
 
-PlayerBrain::PlayerBrain(const PlayAssets& assets, PlaySwitches switches, BrainParams params)
-    : assets_(assets), switches_(switches), params_(params) {}
+PlayerBrain::PlayerBrain(const PlayAssets& assets, PlaySwitches switches)
+    : assets_(assets), switches_(switches) {}
 
 PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& trace) const {
   const AgentParams& p = assets_.params;
@@ -91,7 +91,7 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
     s.position_m = strategicPosition(s.area, s.home_m, ball.pos_m, keep);
     // Attack and GoodToGoal: the attackers wait at their finishing spots.
     if (d.value >= static_cast<double>(Strategy::Attack) - 0.5) {
-      s.runSpot = finishingSpot(wm.field, slot, ball.pos_m, params_.attack);
+      s.runSpot = finishingSpot(wm.field, slot, ball.pos_m, assets_.params.attack);
     }
   } else {  // the previous version: a static formation, Careful for ever
     st.membership = {0.0, 1.0, 0.0, 0.0};
@@ -124,7 +124,7 @@ Phase1Inputs PlayerBrain::phase1Inputs(const WorldModel& wm, const Situation& s)
       return PassRequest{d.type, std::atan2(d.maxAllowedPassError_m, lever)};
     };
   } else {
-    const double err = params_.baselinePassError_m;
+    const double err = assets_.params.play.baselinePassError_m;
     in.choosePass = [ball, err](const PlayerBelief& r) {
       const double lever = std::max((r.pos_m - ball).norm(), kMinPassLever_m);
       return PassRequest{scorpius::PassType::Normal, std::atan2(err, lever)};
@@ -148,7 +148,7 @@ void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) 
     } else {
       const FormationSlot& slot = assets_.formation.slot(wm.self.unum);
       const Eigen::Vector2d spot = kickOffPosition(slot.home_m, wm.field);
-      if ((wm.me.pos_m - spot).norm() > params_.beamTolerance_m) beam(a, wm, spot, 0.0);
+      if ((wm.me.pos_m - spot).norm() > assets_.params.play.beamTolerance_m) beam(a, wm, spot, 0.0);
       trace.action = "Beam";
       trace.reason = "kick-off position";
     }
@@ -178,9 +178,10 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   const AgentParams& p = assets_.params;
   // After our taker's kick of an indirect restart he leaves the ball to the others for a
   // while: a second touch before anyone else's is a free kick for them.
-  const bool tookRestart = wm.serverTime_s - indirectKick_s_ < params_.indirectHold_s;
+  const bool tookRestart = wm.serverTime_s - indirectKick_s_ < assets_.params.play.indirectHold_s;
   const bool nearest = mayPlayBall && s.nearest && !tookRestart;
-  const bool hasBall = nearest && wm.ballFromMe().head<2>().norm() <= params_.withBallDistance_m;
+  const bool hasBall =
+      nearest && wm.ballFromMe().head<2>().norm() <= assets_.params.play.withBallDistance_m;
   if (hasBall && carryingOn(wm)) {
     writePhase1Trace(trace, wm, Phase1Result{}, p);
     // The pass being carried out stays in the trace, so the kick that ends it is a pass
@@ -202,9 +203,9 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
     r.pass = evaluatePasses(wm, inputs.choosePass, p);
     if (switches_.dribble) r.dribble = canDribble(wm, inputs.dribbleDirection_rad, p);
     if (switches_.strategy && !r.shoot.ok) {
-      shotPass = findShotPass(wm, r.pass, p, params_.attack);
+      shotPass = findShotPass(wm, r.pass, p, assets_.params.attack);
       if (strategyFromValue(s.strategyValue) == Strategy::GoodToGoal) {
-        blockedShot = blockedShotTarget(wm, r.shoot, params_.attack);
+        blockedShot = blockedShotTarget(wm, r.shoot, assets_.params.attack);
       }
     }
   } else if (switches_.marking && !nearest) {
@@ -292,8 +293,8 @@ void PlayerBrain::kickWith(const WorldModel& wm, PlayAction action, const Phase1
 
 bool PlayerBrain::carryingOn(const WorldModel& wm) const {
   return kicking_ && kick_.state() != KickToSkill::State::Done &&
-         committedCycles_ < params_.commitCycles &&
-         (wm.ballPos() - committedBall_m).norm() <= params_.commitBallShift_m;
+         committedCycles_ < assets_.params.play.commitCycles &&
+         (wm.ballPos() - committedBall_m).norm() <= assets_.params.play.commitBallShift_m;
 }
 
 void PlayerBrain::goTo(const WorldModel& wm, const Eigen::Vector2d& target, std::string_view skill,

@@ -30,23 +30,9 @@ struct PlaySwitches {
   bool say = true;
 };
 
-struct BrainParams {
-  double withBallDistance_m = 2.0;   // nearest and this close: play the ball (Fig. 10)
-  double beamTolerance_m = 0.2;      // beam again only when farther than this from the spot
-  double baselinePassError_m = 0.8;  // pass_type.fll "Medium": the Normal type's error
-  // A started kick keeps its order this long (or until done, or the ball moves off): the
-  // verdicts flip from cycle to cycle and a changing target would never be lined up.
-  int commitCycles = 150;
-  double commitBallShift_m = 0.5;
-  // The taker of an indirect restart keeps off the ball this long after his kick (a pass
-  // reaches its receiver well within it).
-  double indirectHold_s = 2.0;
-  AttackParams attack;
-};
-
 class PlayerBrain {
  public:
-  PlayerBrain(const PlayAssets& assets, PlaySwitches switches, BrainParams params = {});
+  PlayerBrain(const PlayAssets& assets, PlaySwitches switches);
 
   // One cycle: fills `a` (own-side frame) and `trace` (field frame, overwritten).
   void decide(const WorldModel& wm, Action& a, DecisionTrace& trace);
@@ -76,7 +62,6 @@ class PlayerBrain {
 
   const PlayAssets& assets_;
   PlaySwitches switches_;
-  BrainParams params_;
   KickToSkill kick_{"KickTo"};
   bool kicking_ = false;  // last cycle ran kick_ (so its state machine carries on)
   // The kick being carried out: its action, order, ball position when chosen, cycles since.

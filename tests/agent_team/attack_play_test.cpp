@@ -135,12 +135,16 @@ TEST(AttackPlay, PassToShooterGoesBeforeTheSafestPassOnlyWhenSwitchedOn) {
 
 TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   const AgentParams p = shippedParams();
-  const AttackParams a;
+  // Shipped off (attack.shootAnyway_m 0: it measured worse on 20 matches, docs/team.md); the
+  // rule is checked switched on at 8 m.
+  AttackParams a;
+  a.shootAnyway_m = 8.0;
   // 5.7 m out, keeper on his guard spot: every target refused GoalieFaster.
   WorldModel wm = onTheBall({9.0, 0.0}, {9.3, 0.0});
   add(wm.opponents, Side::Right, 1, {14.7, 0.0});
   const ShootTrace s = shootToGoal(wm, p);
   ASSERT_FALSE(s.ok);
+  EXPECT_EQ(blockedShotTarget(wm, s, p.attack), -1);
   const int best = blockedShotTarget(wm, s, a);
   ASSERT_GE(best, 0);
   for (const auto& t : s.targets) {
