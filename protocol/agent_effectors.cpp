@@ -2,16 +2,20 @@
 
 #include "protocol/agent_effectors.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
 
 #include "protocol/sexpr.h"
+#include "protocol/sexpr_reader.h"
 
 namespace scorpius::protocol {
 namespace {
 
 // Heterogeneous Nao types are 0..4 in rcssserver3d 0.7; the reader leaves room for more.
 constexpr int kMaxRobotType = 99;
+// The deepest effector, (init (unum n)(teamname X)), nests 2 levels.
+constexpr std::size_t kEffectorMaxDepth = 8;
 
 // Reads child i of e as a finite number or explains what is wrong at its position.
 struct ArgReader {
@@ -137,10 +141,56 @@ void appendAtom(std::string& out, std::string_view head, std::initializer_list<d
   out += ')';
 }
 
+// The effectors an agent sends every cycle, (drive x y z), (beam x y z), (kick p e),
+// (pantilt p t), (say m), (catch) and (syn), read while tokenizing, with the tree reader's
+// conversions (parseDouble, finite only). Anything else (init, scene, joints, a wrong arity, a
+// bad number, a syntax error) returns false and parseEffectors asks the tree reader, so where
+// this succeeds its result is the tree reader's and errors always come from the tree reader.
+bool readCommonEffectors(std::string_view message, std::vector<Effector>& out) {
+  using Token = SExprReader::Token;
+  SExprReader r(message, kEffectorMaxDepth);
+  for (Token t = r.next(); t != Token::End; t = r.next()) {
+    if (t != Token::Open || r.next() != Token::Atom) return false;
+    const std::string_view head = r.atom();
+    if (head == "say") {
+      if (r.next() != Token::Atom) return false;
+      const std::string_view said = r.atom();
+      if (r.next() != Token::Close) return false;
+      out.emplace_back(SayCommand{std::string(said)});
+      continue;
+    }
+    std::array<double, 3> v{};
+    std::size_t n = 0;
+    for (t = r.next(); t == Token::Atom && n < v.size(); t = r.next()) {
+      const auto d = parseDouble(r.atom());
+      if (!d || !std::isfinite(*d)) return false;
+      v[n++] = *d;
+    }
+    if (t != Token::Close) return false;
+    if (n == 0 && head == "syn") {
+      out.emplace_back(SynCommand{});
+    } else if (n == 3 && head == "drive") {
+      out.emplace_back(DriveCommand{v[0], v[1], v[2]});
+    } else if (n == 2 && head == "kick") {
+      out.emplace_back(KickCommand{v[0], v[1]});
+    } else if (n == 2 && head == "pantilt") {
+      out.emplace_back(PanTiltCommand{v[0], v[1]});
+    } else if (n == 3 && head == "beam") {
+      out.emplace_back(BeamCommand{v[0], v[1], v[2]});
+    } else if (n == 0 && head == "catch") {
+      out.emplace_back(CatchCommand{});
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Result<std::vector<Effector>> parseEffectors(std::string_view message, std::string_view source) {
-  auto tree = parseSExpr(message, SExprOptions{source, 8});
+  if (std::vector<Effector> common; readCommonEffectors(message, common)) return common;
+  auto tree = parseSExpr(message, SExprOptions{source, kEffectorMaxDepth});
   if (!tree) return tree.error();
   ArgReader args{source, std::nullopt};
   std::vector<Effector> out;

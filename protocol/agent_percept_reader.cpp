@@ -1,16 +1,22 @@
 // parsePercept: the agent-side reader of perceptor messages (agent_perceptors.h).
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
+#include <limits>
 
 #include "protocol/agent_perceptors.h"
 #include "protocol/sexpr.h"
+#include "protocol/sexpr_reader.h"
 
 namespace scorpius::protocol {
 namespace {
 
 // Wire integers larger than this are not numbers any server sends; an int holds them all.
 constexpr double kMaxWholeNumber = 1e9;
+// Perceptor messages nest 4 levels (See, P, part, pol); a Nao's joint lists fewer.
+constexpr std::size_t kPerceptMaxDepth = 16;
 
 class PerceptReader {
  public:
@@ -196,15 +202,230 @@ class PerceptReader {
   std::optional<Error> error_;
 };
 
+// The streaming path: reads the layouts servers write ("(time (now t))(GS ...)(See ...)", each
+// entry in its one exact form) straight into a Percept while tokenizing, with no tree. It
+// accepts a strict subset of what PerceptReader accepts and, for that subset, computes every
+// field with the same conversions (parseDouble, the same rounding and range checks), so its
+// result is PerceptReader's. On anything else (another order of arguments, extra or repeated
+// fields, a number that is not finite, a syntax error) it gives up, and parsePercept asks
+// PerceptReader, which reads the general form or writes the error message.
+class PerceptStream {
+ public:
+  explicit PerceptStream(std::string_view text) : r_(text, kPerceptMaxDepth) {}
+
+  bool read(Percept& out) {
+    bool haveTime = false;
+    for (;;) {
+      const Token t = r_.next();
+      if (t == Token::End) return haveTime;
+      std::string_view head;
+      if (t != Token::Open || !atom(head)) return false;
+      bool ok = true;
+      if (head == "time") {
+        ok = timeBody(out.serverTime_s);
+        haveTime = true;
+      } else if (head == "GS") {
+        ok = gameStateBody(out.gameState.emplace());
+      } else if (head == "hear") {
+        ok = hearBody(out.heard.emplace_back());
+      } else if (head == "AgentState") {
+        ok = agentStateBody(out.agentState.emplace());
+      } else if (head == "See") {
+        ok = visionBody(out.vision.emplace());
+      } else {
+        ok = r_.skipToDepth(0);
+        ++out.otherPerceptors;
+      }
+      if (!ok) return false;
+    }
+  }
+
+ private:
+  using Token = SExprReader::Token;
+
+  bool atom(std::string_view& a) {
+    if (r_.next() != Token::Atom) return false;
+    a = r_.atom();
+    return true;
+  }
+  bool close() { return r_.next() == Token::Close; }
+  // '(' name: a list that starts with an atom.
+  bool open(std::string_view& name) { return r_.next() == Token::Open && atom(name); }
+  static bool number(std::string_view a, double& v) {
+    if (scanShortDouble(a, v)) return true;  // always finite
+    const auto d = parseDouble(a);
+    if (!d || !std::isfinite(*d)) return false;
+    v = *d;
+    return true;
+  }
+  bool number(double& v) {
+    std::string_view a;
+    return atom(a) && number(a, v);
+  }
+  bool whole(int& v, bool roundIt) {
+    double d = 0;
+    if (!number(d)) return false;
+    const double w = roundIt ? std::round(d) : std::trunc(d);
+    if (std::abs(w) > kMaxWholeNumber) return false;
+    v = static_cast<int>(w);
+    return true;
+  }
+  // (name v) with one number, after its name was read; a name already seen gives up.
+  bool once(unsigned& seen, unsigned bit) {
+    if (seen & bit) return false;
+    seen |= bit;
+    return true;
+  }
+  bool polar(Polar& p) {  // (pol d h v)
+    std::string_view name;
+    return open(name) && name == "pol" && number(p.dist_m) && number(p.horizontal_deg) &&
+           number(p.vertical_deg) && close();
+  }
+
+  bool timeBody(double& now) {  // (now t))
+    std::string_view name;
+    return open(name) && name == "now" && number(now) && close() && close();
+  }
+
+  bool gameStateBody(GameStatePercept& gs) {
+    unsigned seen = 0;
+    for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
+      std::string_view name, value;
+      if (t != Token::Open || !atom(name)) return false;
+      bool ok = false;
+      if (name == "unum" && once(seen, 1)) {
+        ok = whole(gs.unum.emplace(), false);
+      } else if (name == "team" && once(seen, 2) && atom(value)) {
+        gs.team = value == "left" ? Side::Left : (value == "right" ? Side::Right : Side::Unknown);
+        ok = gs.team != Side::Unknown;
+      } else if (name == "sl" && once(seen, 4)) {
+        ok = whole(gs.scoreLeft, false);
+      } else if (name == "sr" && once(seen, 8)) {
+        ok = whole(gs.scoreRight, false);
+      } else if (name == "t" && once(seen, 16)) {
+        ok = number(gs.gameTime_s);
+      } else if (name == "pm" && once(seen, 32) && atom(value)) {
+        const auto mode = playModeFromName(value);
+        ok = mode.has_value();
+        if (ok) gs.playMode = *mode;
+      }
+      if (!ok || !close()) return false;
+    }
+    return (seen & 48) == 48;  // (t ...) and (pm ...) are required
+  }
+
+  bool hearBody(HeardMessage& h) {  // [team] time self|direction message)
+    std::array<std::string_view, 4> a;
+    std::size_t n = 0;
+    for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
+      if (t != Token::Atom || n == a.size()) return false;
+      a[n++] = r_.atom();
+    }
+    if (n != 3 && n != 4) return false;
+    std::size_t i = 0;
+    if (n == 4) h.team = std::string(a[i++]);
+    if (!number(a[i++], h.gameTime_s)) return false;
+    if (a[i] == "self") {
+      h.self = true;
+    } else if (!number(a[i], h.direction_deg)) {
+      return false;
+    }
+    h.message = std::string(a[i + 1]);
+    return true;
+  }
+
+  bool agentStateBody(AgentStatePercept& s) {
+    unsigned seen = 0;
+    for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
+      std::string_view name;
+      if (t != Token::Open || !atom(name)) return false;
+      bool ok = false;
+      if (name == "pan_tilt" && once(seen, 1)) {
+        ok = whole(s.pan_deg, true) && whole(s.tilt_deg, true);
+      } else if (name == "battery" && once(seen, 2)) {
+        ok = number(s.battery);
+      } else if (name == "temp" && once(seen, 4)) {
+        ok = number(s.temperature);
+      }
+      if (!ok || !close()) return false;
+    }
+    return true;
+  }
+
+  bool playerBody(SeenPlayer& p) {  // (team X) (id n) (pol ...) | (part (pol ...)), any order
+    for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
+      std::string_view name, value;
+      if (t != Token::Open || !atom(name)) return false;
+      bool ok = false;
+      if (name == "team") {
+        ok = atom(value) && close();
+        p.team = std::string(value);
+      } else if (name == "id") {
+        ok = whole(p.id, false) && close();
+      } else if (name == "pol") {
+        SeenPart& part = p.parts.emplace_back();
+        ok = number(part.pol.dist_m) && number(part.pol.horizontal_deg) &&
+             number(part.pol.vertical_deg) && close();
+      } else {
+        SeenPart& part = p.parts.emplace_back();
+        part.name = std::string(name);
+        ok = polar(part.pol) && close();
+      }
+      if (!ok) return false;
+    }
+    return true;
+  }
+
+  bool visionBody(Vision& v) {
+    for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
+      std::string_view name;
+      if (t != Token::Open || !atom(name)) return false;
+      bool ok = false;
+      if (name == "P") {
+        ok = playerBody(v.players.emplace_back());
+      } else if (name == "L") {
+        SeenLine& l = v.lines.emplace_back();
+        ok = polar(l.a) && polar(l.b) && close();
+      } else if (name == "mypos") {
+        auto& m = v.myPos_m.emplace();
+        ok = number(m[0]) && number(m[1]) && number(m[2]) && close();
+      } else if (name == "B") {
+        ok = polar(v.ball.emplace()) && close();
+      } else {
+        SeenLandmark& l = v.landmarks.emplace_back();
+        l.name = std::string(name);
+        ok = polar(l.pol) && close();
+      }
+      if (!ok) return false;
+    }
+    return true;
+  }
+
+  SExprReader r_;
+};
+
 }  // namespace
 
-Result<Percept> parsePercept(std::string_view message, std::string_view source) {
-  auto tree = parseSExpr(message, SExprOptions{source, 16});
+Result<Percept> parsePerceptGeneral(std::string_view message, std::string_view source) {
+  auto tree = parseSExpr(message, SExprOptions{source, kPerceptMaxDepth});
   if (!tree) return tree.error();
   Percept out;
   PerceptReader reader(source);
   if (auto st = reader.read(tree->root(), out); !st) return st.error();
   return out;
+}
+
+bool readServerLayout(std::string_view message, Percept& out) {
+  // The tree reader refuses texts of 4 GiB and more; leave those to it.
+  if (message.size() >= std::numeric_limits<std::uint32_t>::max()) return false;
+  out = Percept{};
+  return PerceptStream(message).read(out);
+}
+
+Result<Percept> parsePercept(std::string_view message, std::string_view source) {
+  Percept out;
+  if (readServerLayout(message, out)) return out;
+  return parsePerceptGeneral(message, source);
 }
 
 }  // namespace scorpius::protocol

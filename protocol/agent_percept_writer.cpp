@@ -2,6 +2,7 @@
 // copies rcssserver3d 0.7.3 byte for byte (fixtures/rcssserver3d-sphereagent-sample.txt).
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +41,13 @@ void appendFixed(std::string& out, double v) {
   out += static_cast<char>('0' + frac % 10);
 }
 
+// Integers as std::to_string writes them, without a temporary string.
+void appendInt(std::string& out, int v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
 void appendPolar(std::string& out, const Polar& p) {
   out += "(pol ";
   appendFixed(out, p.dist_m);
@@ -53,11 +61,17 @@ void appendPolar(std::string& out, const Polar& p) {
 void appendGameState(std::string& out, const GameStatePercept& gs) {
   out += "(GS ";
   if (gs.unum) {
-    out += "(unum " + std::to_string(*gs.unum) + ") (team ";
+    out += "(unum ";
+    appendInt(out, *gs.unum);
+    out += ") (team ";
     out += sideName(gs.team);
     out += ") ";
   }
-  out += "(sl " + std::to_string(gs.scoreLeft) + ") (sr " + std::to_string(gs.scoreRight) + ") (t ";
+  out += "(sl ";
+  appendInt(out, gs.scoreLeft);
+  out += ") (sr ";
+  appendInt(out, gs.scoreRight);
+  out += ") (t ";
   appendFixed(out, gs.gameTime_s);
   out += ") (pm ";
   out += playModeName(gs.playMode);
@@ -66,7 +80,10 @@ void appendGameState(std::string& out, const GameStatePercept& gs) {
 
 void appendHear(std::string& out, const HeardMessage& h) {
   out += "(hear ";
-  if (!h.team.empty()) out += h.team + " ";
+  if (!h.team.empty()) {
+    out += h.team;
+    out += ' ';
+  }
   appendFixed(out, h.gameTime_s);
   out += ' ';
   if (h.self) {
@@ -80,10 +97,18 @@ void appendHear(std::string& out, const HeardMessage& h) {
 }
 
 void appendPlayer(std::string& out, const SeenPlayer& p) {
-  out += " (P (team " + p.team + ") (id " + std::to_string(p.id) + ")";
+  out += " (P (team ";
+  out += p.team;
+  out += ") (id ";
+  appendInt(out, p.id);
+  out += ')';
   for (const auto& part : p.parts) {
     out += ' ';
-    if (!part.name.empty()) out += "(" + part.name + " ";
+    if (!part.name.empty()) {
+      out += '(';
+      out += part.name;
+      out += ' ';
+    }
     appendPolar(out, part.pol);
     if (!part.name.empty()) out += ')';
   }
@@ -93,7 +118,9 @@ void appendPlayer(std::string& out, const SeenPlayer& p) {
 void appendVision(std::string& out, const Vision& v) {
   out += "(See";
   for (const auto& l : v.landmarks) {
-    out += " (" + l.name + " ";
+    out += " (";
+    out += l.name;
+    out += ' ';
     appendPolar(out, l.pol);
     out += ')';
   }
@@ -132,8 +159,11 @@ void appendPercept(std::string& out, const Percept& percept) {
   for (const auto& h : percept.heard) appendHear(out, h);
   if (percept.agentState) {
     const auto& a = *percept.agentState;
-    out += "(AgentState (pan_tilt " + std::to_string(a.pan_deg) + " " + std::to_string(a.tilt_deg) +
-           ") (battery ";
+    out += "(AgentState (pan_tilt ";
+    appendInt(out, a.pan_deg);
+    out += ' ';
+    appendInt(out, a.tilt_deg);
+    out += ") (battery ";
     appendFixed(out, a.battery);
     out += ") (temp ";
     appendFixed(out, a.temperature);

@@ -83,9 +83,19 @@ struct Percept {
   int otherPerceptors = 0;  // perceptors of other bodies (GYR, ACC, HJ, FRP ...): skipped
 };
 
-// Reads one perceptor message; errors name the source and the byte offset.
+// Reads one perceptor message; errors name the source and the byte offset. The layouts servers
+// write are read while tokenizing; any other form goes to parsePerceptGeneral, so the result
+// (or the error) is always parsePerceptGeneral's.
 Result<Percept> parsePercept(std::string_view message,
                              std::string_view source = "perceptor message");
+// The general reader alone: parses the whole message into an SExprTree, then reads it (every
+// argument order, extra fields ignored as the grammar allows).
+Result<Percept> parsePerceptGeneral(std::string_view message,
+                                    std::string_view source = "perceptor message");
+// The fast path alone: true when the message is in a server's own layout (each entry in its one
+// exact form) and was read into `out` while tokenizing; false for any other input, with `out`
+// unspecified. Where true, `out` equals parsePerceptGeneral's result.
+[[nodiscard]] bool readServerLayout(std::string_view message, Percept& out);
 
 // Appends the message in the server's text format: "%.2f" numbers, integer scores and
 // pan/tilt, no separators between perceptors and one space inside them.

@@ -84,6 +84,7 @@ std::optional<Decimal> scanDecimal(std::string_view atom) {
 }  // namespace
 
 std::optional<double> parseDouble(std::string_view atom) {
+  if (double v = 0.0; scanShortDouble(atom, v)) return v;
   const auto d = scanDecimal(atom);
   if (!d) {
     if (atom.empty() || isDigit(atom.back())) return std::nullopt;

@@ -16,6 +16,36 @@ std::optional<double> parseDouble(std::string_view atom);
 std::optional<float> parseFloat(std::string_view atom);
 std::optional<std::int64_t> parseInt(std::string_view atom);
 
+// The whole atom as [-]digits[.digits] with at most 15 digits (the "%.2f" numbers of perceptor
+// messages): the exact mantissa divided once by an exact power of ten, correctly rounded, so
+// the value is parseDouble's. False for any other form (parseDouble handles those).
+inline bool scanShortDouble(std::string_view atom, double& value) {
+  static constexpr double kPow10[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  const bool negative = !atom.empty() && atom[0] == '-';
+  i += negative ? 1 : 0;
+  std::uint64_t m = 0;
+  int digits = 0;
+  int fraction = -1;  // digits after the '.', -1 before it
+  for (; i < atom.size(); ++i) {
+    const char c = atom[i];
+    if (c >= '0' && c <= '9') {
+      m = m * 10 + static_cast<std::uint64_t>(c - '0');
+      ++digits;
+      fraction += fraction >= 0 ? 1 : 0;
+    } else if (c == '.' && fraction < 0) {
+      fraction = 0;
+    } else {
+      return false;
+    }
+  }
+  if (digits == 0 || digits > 15) return false;
+  const double v = static_cast<double>(m) / kPow10[fraction < 0 ? 0 : fraction];
+  value = negative ? -v : v;
+  return true;
+}
+
 // Scans [-]digits[.digits][e[+-]digits] from s[p] with at most 7 significant digits and a
 // decimal exponent within +-22, advancing p past it; false (p unspecified) for any other form.
 // The mantissa is exact, so one scaling by an exact power of ten rounds correctly: float

@@ -99,6 +99,7 @@ Status FrameSink::submit(Image image, FrameInfo info) {
 }
 
 void FrameSink::workerLoop() {
+  PngEncoder encoder;  // this thread's: its compressor and buffers serve every frame
   for (;;) {
     std::unique_lock lock(mutex_);
     queueChanged_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
@@ -108,13 +109,13 @@ void FrameSink::workerLoop() {
     queueChanged_.notify_all();
     const bool skip = firstError_.has_value();
     lock.unlock();
-    const Status status = skip ? Status(*firstError_) : writeFrame(job);
+    const Status status = skip ? Status(*firstError_) : writeFrame(job, encoder);
     complete(std::move(job), status);
   }
 }
 
-Status FrameSink::writeFrame(const Job& job) const {
-  auto png = encodePng(job.image, options_.png);
+Status FrameSink::writeFrame(const Job& job, PngEncoder& encoder) const {
+  auto png = encoder.encode(job.image, options_.png);
   if (!png) return png.error();
   return writeFileAtomically(options_.dir / fileNameFor(job.info.cycle), *png,
                              options_.fsyncEachFile);

@@ -71,7 +71,7 @@ class FrameSink {
   };
   FrameSink(FrameSinkOptions options, std::ofstream index);
   void workerLoop();
-  Status writeFrame(const Job& job) const;
+  Status writeFrame(const Job& job, PngEncoder& encoder) const;
   void complete(Job job, const Status& status);
   void appendIndexLine(const FrameInfo& info);
 

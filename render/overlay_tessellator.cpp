@@ -134,11 +134,19 @@ void tessellateOverlays(const DrawList& list, const CameraView& camera, const Vi
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return commands[a].layer < commands[b].layer;
   });
+  std::vector<const DrawCmd*> ordered;
+  ordered.reserve(commands.size());
+  for (const std::size_t i : order) ordered.push_back(&commands[i]);
+  tessellateCommands(ordered, camera, viewport, fonts, batch);
+}
+
+void tessellateCommands(const std::vector<const DrawCmd*>& ordered, const CameraView& camera,
+                        const Viewport& viewport, FontAtlas& fonts, VertexBatch& batch) {
   Tessellator t{camera, viewport, fonts, batch, Space::World, Rgba{}};
-  for (const std::size_t i : order) {
-    t.space = commands[i].space;
-    t.colour = commands[i].rgba;
-    std::visit(t, commands[i].shape);
+  for (const DrawCmd* cmd : ordered) {
+    t.space = cmd->space;
+    t.colour = cmd->rgba;
+    std::visit(t, cmd->shape);
   }
 }
 

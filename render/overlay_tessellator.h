@@ -4,6 +4,7 @@
 // placed upright at its projected point, so labels stay legible from every camera.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,5 +31,8 @@ std::optional<Eigen::Vector2f> projectToScreen(const CameraView& camera, const V
 // Appends every command of `list`, in ascending layer order (stable), to `batch`.
 void tessellateOverlays(const DrawList& list, const CameraView& camera, const Viewport& viewport,
                         FontAtlas& fonts, VertexBatch& batch);
+// The same for commands already in draw order (the renderer's split around the background).
+void tessellateCommands(const std::vector<const DrawCmd*>& ordered, const CameraView& camera,
+                        const Viewport& viewport, FontAtlas& fonts, VertexBatch& batch);
 
 }  // namespace scorpius::render

@@ -1,6 +1,6 @@
 #include "render/png_rows.h"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <bit>
@@ -9,8 +9,6 @@
 namespace scorpius::render::detail {
 namespace {
 
-constexpr int kRowsPerBatch = 16;  // ~60 KiB of filtered rows at 1280 px: in L2
-constexpr std::size_t kOutputStep = std::size_t{64} * 1024;  // output grows in these steps
 constexpr std::uint64_t kHigh = 0x8080808080808080ULL;
 static_assert(std::endian::native == std::endian::little, "dropAlpha assumes RGBA in bytes 0-3");
 
@@ -59,78 +57,42 @@ void filterRow(const std::uint8_t* row, const std::uint8_t* above, int width,
   }
 }
 
-struct Deflater {
-  z_stream z{};
-  bool open = false;
-  ~Deflater() {
-    if (open) deflateEnd(&z);
-  }
-};
-
-// Runs deflate over the input set in `z` until it is consumed (or the stream ends on
-// Z_FINISH), growing `out` as needed.
-bool pump(z_stream& z, int flush, std::vector<std::uint8_t>& out, std::size_t& used) {
-  for (;;) {
-    if (out.size() - used < 1024) out.resize(out.size() + kOutputStep);
-    z.next_out = out.data() + used;
-    z.avail_out = static_cast<uInt>(out.size() - used);
-    const int result = deflate(&z, flush);
-    used = out.size() - z.avail_out;
-    if (result == Z_STREAM_END) return true;
-    if (result != Z_OK && result != Z_BUF_ERROR) return false;
-    if (flush != Z_FINISH && z.avail_in == 0) return true;
-  }
-}
-
-// libpng's choice for small images: the smallest window that still holds all the data (plus
-// zlib's look-ahead), 512 bytes at least, so a tiny image compresses exactly as libpng does.
-int windowBitsFor(std::size_t dataBytes) {
-  int bits = 15;
-  if (dataBytes <= 16384) {
-    while (bits > 9 && dataBytes + 262 <= (std::size_t{1} << (bits - 1))) --bits;
-  }
-  return bits;
-}
-
 }  // namespace
 
-bool deflateImageRows(const Image& image, bool up, int level, int memLevel,
-                      std::vector<std::uint8_t>& out) {
-  const std::size_t filteredRow = static_cast<std::size_t>(image.width) * 3U + 1U;
-  const int windowBits = windowBitsFor(filteredRow * static_cast<std::size_t>(image.height));
-  up = up && image.height > 1;  // libpng turns Up off for a single row; do the same
-  // libpng's default strategy: Z_FILTERED for filtered rows (it matters from level 4 up).
-  const int strategy = up ? Z_FILTERED : Z_DEFAULT_STRATEGY;
-  Deflater d;
-  if (deflateInit2(&d.z, level, Z_DEFLATED, windowBits, memLevel, strategy) != Z_OK) {
-    return false;
-  }
-  d.open = true;
-  std::vector<std::uint8_t> batch(filteredRow * kRowsPerBatch);
-  const std::vector<std::uint8_t> zeroRow(static_cast<std::size_t>(image.width) * 4U, 0);
-  std::size_t used = out.size();
-  const std::uint8_t filterType = up ? 2 : 0;  // PNG filter types: 0 None, 2 Up
-  for (int y0 = 0; y0 < image.height; y0 += kRowsPerBatch) {
-    const int rows = std::min(kRowsPerBatch, image.height - y0);
-    for (int r = 0; r < rows; ++r) {
-      const int y = y0 + r;
-      const std::uint8_t* row = image.rgba.data() + image.pixelOffset(0, y);
-      std::uint8_t* filtered = batch.data() + static_cast<std::size_t>(r) * filteredRow;
-      if (up) {
-        const std::uint8_t* above =
-            y > 0 ? image.rgba.data() + image.pixelOffset(0, y - 1) : zeroRow.data();
-        filterRow<true>(row, above, image.width, filterType, filtered);
-      } else {
-        filterRow<false>(row, row, image.width, filterType, filtered);  // `above` unused
-      }
+void filterImageRows(const Image& image, bool up, std::vector<std::uint8_t>& filtered) {
+  const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 3U + 1U;
+  filtered.resize(rowBytes * static_cast<std::size_t>(image.height));  // same size: no clearing
+  const std::vector<std::uint8_t> zeroRow(up ? static_cast<std::size_t>(image.width) * 4U : 0U, 0);
+  std::uint8_t* dst = filtered.data();
+  for (int y = 0; y < image.height; ++y, dst += rowBytes) {
+    const std::uint8_t* row = image.rgba.data() + image.pixelOffset(0, y);
+    if (up) {
+      const std::uint8_t* above =
+          y > 0 ? image.rgba.data() + image.pixelOffset(0, y - 1) : zeroRow.data();
+      filterRow<true>(row, above, image.width, 2, dst);  // PNG filter type 2: Up
+    } else {
+      filterRow<false>(row, row, image.width, 0, dst);  // type 0: None; `above` unused
     }
-    d.z.next_in = batch.data();
-    d.z.avail_in = static_cast<uInt>(filteredRow * static_cast<std::size_t>(rows));
-    const bool last = y0 + rows >= image.height;
-    if (!pump(d.z, last ? Z_FINISH : Z_NO_FLUSH, out, used)) return false;
   }
-  out.resize(used);
-  return true;
+}
+
+RowDeflater::~RowDeflater() {
+  if (compressor_ != nullptr) libdeflate_free_compressor(compressor_);
+}
+
+std::span<const std::uint8_t> RowDeflater::deflate(const Image& image, bool up, int level) {
+  if (compressor_ == nullptr || level != level_) {
+    if (compressor_ != nullptr) libdeflate_free_compressor(compressor_);
+    compressor_ = libdeflate_alloc_compressor(level);
+    level_ = compressor_ != nullptr ? level : -1;
+    if (compressor_ == nullptr) return {};
+  }
+  filterImageRows(image, up && image.height > 1, filtered_);  // libpng's rule: no Up on 1 row
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor_, filtered_.size());
+  if (compressed_.size() < bound) compressed_.resize(bound);
+  const std::size_t bytes = libdeflate_zlib_compress(compressor_, filtered_.data(),
+                                                     filtered_.size(), compressed_.data(), bound);
+  return {compressed_.data(), bytes};  // the bound always fits: bytes > 0
 }
 
 }  // namespace scorpius::render::detail

@@ -4,6 +4,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
 
 #include <png.h>
@@ -81,7 +82,7 @@ bool encodeRows(WriteStructs& s, const Image& image, const PngOptions& options, 
 // the signature, IHDR, the IDAT chunks around that stream (with their CRCs) and IEND.
 constexpr std::size_t kIdatChunk = std::size_t{64} * 1024;
 
-bool writeChunks(WriteStructs& s, const Image& image, const std::vector<std::uint8_t>& zlibStream,
+bool writeChunks(WriteStructs& s, const Image& image, std::span<const std::uint8_t> zlibStream,
                  std::vector<std::uint8_t>& out) {
   if (setjmp(png_jmpbuf(s.png))) return false;  // NOLINT(cert-err52-cpp): libpng's contract
   startRgbFile(s, image, out);
@@ -94,13 +95,28 @@ bool writeChunks(WriteStructs& s, const Image& image, const std::vector<std::uin
   return true;
 }
 
+// libdeflate's levels are on zlib's scale, but its fastest level already compresses rendered
+// frames smaller than zlib's fast range 1-3 does (720p broadcast, None: 44.8 KiB at 3.5 ms
+// against zlib 3's 52.8 KiB at 4.1 ms), so 1-3 all take it; 0 stores, 4-9 pass through. On Up
+// rows libdeflate's level 1 (a hash-table match finder) took twice level 2's time: 2 there.
+int libdeflateLevel(int pngLevel, bool up) {
+  if (pngLevel == 0 || pngLevel > 3) return pngLevel;
+  return up ? 2 : 1;
+}
+
 bool filteredHere(PngFilter filter) {
   return filter == PngFilter::None || filter == PngFilter::Up;
 }
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions& options) {
+PngEncoder::PngEncoder() : rows_(std::make_unique<detail::RowDeflater>()) {}
+PngEncoder::~PngEncoder() = default;
+PngEncoder::PngEncoder(PngEncoder&&) noexcept = default;
+PngEncoder& PngEncoder::operator=(PngEncoder&&) noexcept = default;
+
+Result<std::vector<std::uint8_t>> PngEncoder::encode(const Image& image,
+                                                     const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4U) {
     return Error{"png: image of " + std::to_string(image.width) + "x" +
@@ -117,12 +133,10 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions
   std::vector<std::uint8_t> out;
   out.reserve(image.rgba.size() / 16U);
   if (filteredHere(options.filter)) {
-    std::vector<std::uint8_t> zlibStream;
-    zlibStream.reserve(image.rgba.size() / 16U);
-    if (!detail::deflateImageRows(image, options.filter == PngFilter::Up, options.level,
-                                  kZlibMemLevel, zlibStream)) {
-      return Error{"png: zlib failed to compress the image"};
-    }
+    const bool up = options.filter == PngFilter::Up;
+    const std::span<const std::uint8_t> zlibStream =
+        rows_->deflate(image, up, libdeflateLevel(options.level, up));
+    if (zlibStream.empty()) return Error{"png: out of memory compressing the image"};
     if (!writeChunks(s, image, zlibStream, out)) return Error{"png: libpng failed to encode"};
     return out;
   }
@@ -134,6 +148,10 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions
   if (!encodeRows(s, image, options, rows.data(), out))
     return Error{"png: libpng failed to encode"};
   return out;
+}
+
+Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions& options) {
+  return PngEncoder().encode(image, options);
 }
 
 Result<Image> decodePng(const std::filesystem::path& path) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "render/image.h"
@@ -12,17 +13,39 @@ namespace scorpius::render {
 
 enum class PngFilter : std::uint8_t { None, Sub, Up, Average, Paeth, All };
 
-// Defaults are the streaming choice of rendering-stack.md 2.3: level 3 + UP is 6.5 ms / 86 KB at
-// 720p, where libpng's own defaults (level 6, adaptive) take 22 ms. Goldens use level 9 + NONE.
-// None and Up are filtered by encodePng itself straight from the RGBA rows (png_rows.h: the
-// same zlib stream as libpng's row API, a quarter fewer instructions); zlib runs with
-// memLevel 6 for every filter (png_writer.cpp). Sub, Average, Paeth and All go through libpng.
+// Defaults: the fastest choice measured for streaming 720p frames (docs/performance.md,
+// session 5): level 3 + None is 3.5 ms / 45 KiB for a plain frame and 4.2 ms / 107 KiB with all
+// overlays, where zlib's level 3 + Up took 4.1 ms / 50 KiB and 6.7 ms / 126 KiB. Goldens use
+// level 9 + None. None and Up are filtered by the encoder itself straight from the RGBA rows
+// into one buffer, which libdeflate compresses whole (png_rows.h); `level` keeps zlib's
+// meaning (0 stores, 1 fastest .. 9 smallest): 1-3 select libdeflate's fastest level, 4-9 the
+// same libdeflate level (png_writer.cpp). Sub, Average, Paeth and All go through libpng and
+// zlib (memLevel 6) at that zlib level.
 struct PngOptions {
-  int level = 3;  // zlib level 0..9
-  PngFilter filter = PngFilter::Up;
+  int level = 3;  // 0..9
+  PngFilter filter = PngFilter::None;
 };
 
-// Encodes the RGB channels of `image` (alpha is dropped: frames are opaque).
+namespace detail {
+class RowDeflater;
+}
+
+// Encodes the RGB channels of images (alpha is dropped: frames are opaque), keeping the
+// compressor and the row buffers from one image to the next: a frame stream (FrameSink's
+// workers) holds one per thread. Not thread-safe.
+class PngEncoder {
+ public:
+  PngEncoder();
+  ~PngEncoder();
+  PngEncoder(PngEncoder&&) noexcept;
+  PngEncoder& operator=(PngEncoder&&) noexcept;
+  Result<std::vector<std::uint8_t>> encode(const Image& image, const PngOptions& options = {});
+
+ private:
+  std::unique_ptr<detail::RowDeflater> rows_;
+};
+
+// One image, with a fresh PngEncoder.
 Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngOptions& options = {});
 
 // Decodes any PNG into RGBA, rows top to bottom.

@@ -8,6 +8,7 @@
 #include "render/gl_context.h"
 #include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
+#include "render/ground_overlays.h"
 #include "render/mesh_library.h"
 #include "render/osmesa_context.h"
 #include "render/overlay_tessellator.h"
@@ -45,6 +46,29 @@ Eigen::Matrix4f screenProjection(int width, int height) {
   return m;
 }
 
+// What the background of this frame needs: a copy of the saved one, or drawing with the first
+// `baked` ground overlays, and whether to save it for the frames after.
+struct BackgroundPlan {
+  bool restore = false;
+  std::size_t baked = 0;
+  bool save = false;
+};
+
+// The draw order without the ground commands the background already holds.
+std::vector<const DrawCmd*> afterBackground(const GroundPrefix& prefix, std::size_t baked) {
+  std::vector<const DrawCmd*> rest;
+  rest.reserve(prefix.ordered.size());
+  std::size_t next = 0;  // next baked ground command to skip
+  for (std::size_t i = 0; i < prefix.ordered.size(); ++i) {
+    if (next < baked && prefix.ground[next] == i) {
+      ++next;
+    } else {
+      rest.push_back(prefix.ordered[i]);
+    }
+  }
+  return rest;
+}
+
 }  // namespace
 
 struct Renderer::Gpu {
@@ -67,16 +91,23 @@ struct Renderer::Gpu {
   FieldGeometry builtField;
   bool fieldBuilt = false;
   // The background is saved when the same view comes twice in a row (a fixed camera), so a
-  // moving camera (ball-follow) does not pay for a copy it never reuses.
+  // moving camera (ball-follow) does not pay for a copy it never reuses. It also holds the
+  // ground overlays that were the same in two frames in a row (ground_overlays.h).
   bool backgroundSaved = false;
   Eigen::Matrix4f backgroundView = Eigen::Matrix4f::Zero();
   Eigen::Matrix4f lastView = Eigen::Matrix4f::Zero();
-  VertexBatch grass, markings, nets, overlays, labels;
-  VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream;
+  std::vector<DrawCmd> lastGround;   // the previous frame's ground prefix
+  std::vector<DrawCmd> savedGround;  // the ground commands inside the saved background
+  VertexBatch grass, markings, nets, overlays, labels, ground;
+  VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream, groundStream;
   std::vector<MeshInstance> instances;
 
   void rebuildField(const FieldGeometry& field);
-  Status drawBackground(const Eigen::Matrix4f& vp);
+  BackgroundPlan planBackground(const Eigen::Matrix4f& vp, const GroundPrefix& prefix) const;
+  void prepareGround(const GroundPrefix& prefix, const BackgroundPlan& plan,
+                     const CameraView& camera, const Viewport& viewport);
+  Status drawBackground(const Eigen::Matrix4f& vp, const BackgroundPlan& plan,
+                        const GroundPrefix& prefix);
   void drawLit(const CameraView& camera);
 };
 
@@ -95,11 +126,38 @@ void Renderer::Gpu::rebuildField(const FieldGeometry& field) {
   backgroundSaved = false;
 }
 
-// Sky, grass and markings: drawn, or copied from the saved background of the same view.
-Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp) {
-  const bool sameAsLast = vp == lastView;
+BackgroundPlan Renderer::Gpu::planBackground(const Eigen::Matrix4f& vp,
+                                             const GroundPrefix& prefix) const {
+  const bool sameView = vp == lastView;
+  const std::size_t stable = sameView ? commonGroundCount(prefix, lastGround) : 0;
+  const bool savedFits = backgroundSaved && vp == backgroundView && savedGround.size() >= stable &&
+                         commonGroundCount(prefix, savedGround) == savedGround.size();
+  if (savedFits) return {true, savedGround.size(), false};
+  return {false, stable, sameView};
+}
+
+// Remembers this frame's ground prefix for the next one and tessellates the part to bake.
+void Renderer::Gpu::prepareGround(const GroundPrefix& prefix, const BackgroundPlan& plan,
+                                  const CameraView& camera, const Viewport& viewport) {
+  if (lastGround.size() != prefix.ground.size() ||
+      commonGroundCount(prefix, lastGround) != prefix.ground.size()) {
+    lastGround = groundCopies(prefix, prefix.ground.size());
+  }
+  if (plan.restore || plan.baked == 0) return;
+  std::vector<const DrawCmd*> baked;
+  baked.reserve(plan.baked);
+  for (std::size_t k = 0; k < plan.baked; ++k) baked.push_back(prefix.ordered[prefix.ground[k]]);
+  ground.clear();
+  tessellateCommands(baked, camera, viewport, *fonts, ground);
+  groundStream.upload(ground);
+}
+
+// Sky, grass, markings and the first `plan.baked` ground overlays: drawn, or copied from the
+// saved background of the same view.
+Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const BackgroundPlan& plan,
+                                     const GroundPrefix& prefix) {
   lastView = vp;
-  if (backgroundSaved && vp == backgroundView) {
+  if (plan.restore) {
     framebuffer.restoreBackground();
     return Ok{};
   }
@@ -112,10 +170,17 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp) {
   grassStream.draw(grass, Space::World, unlit, vp);
   glDisable(GL_DEPTH_TEST);  // markings lie on the grass: nothing else is drawn yet
   markingsStream.draw(markings, Space::World, unlit, vp);
-  if (!sameAsLast) return Ok{};
+  if (plan.baked > 0) {  // so do the ground overlays: blended in their order, no depth test
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    groundStream.draw(ground, Space::World, unlit, vp);
+    glDisable(GL_BLEND);
+  }
+  if (!plan.save) return Ok{};
   if (auto saved = framebuffer.saveBackground(); !saved) return saved;
   backgroundSaved = true;
   backgroundView = vp;
+  savedGround = groundCopies(prefix, plan.baked);
   return Ok{};
 }
 
@@ -202,16 +267,19 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   DrawList labels;
   appendPlayerNumbers(frame, camera, viewport, labels);
   appendHud(frame, viewport, *g.fonts, labels);
+  const GroundPrefix prefix = findGroundPrefix(overlays);
+  const BackgroundPlan plan = g.planBackground(vp, prefix);
+  g.prepareGround(prefix, plan, camera, viewport);
   g.overlays.clear();
   g.labels.clear();
-  tessellateOverlays(overlays, camera, viewport, *g.fonts, g.overlays);
+  tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts, g.overlays);
   tessellateOverlays(labels, camera, viewport, *g.fonts, g.labels);
   g.overlayStream.upload(g.overlays);
   g.labelStream.upload(g.labels);
 
   g.framebuffer.bindForDrawing();
   glDisable(GL_CULL_FACE);
-  if (auto drawn = g.drawBackground(vp); !drawn) return drawn;
+  if (auto drawn = g.drawBackground(vp, plan, prefix); !drawn) return drawn;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);

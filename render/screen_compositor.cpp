@@ -271,26 +271,74 @@ bool canCompositeScreenRanges(const VertexBatch& batch, const FontAtlas& fonts) 
   return true;
 }
 
+namespace {
+
+constexpr int kBucketRows = 16;                   // the renderer's read-back band
+constexpr int kMaxBuckets = 16384 / kBucketRows;  // the largest image (kMaxImageSize_px)
+
+// The buckets [first, last] whose rows a primitive spanning [minY, maxY] may touch (with
+// outsideRows' margin of one pixel); false when it lies wholly above the image or has NaNs.
+bool bucketsOf(float minY, float maxY, int& first, int& last) {
+  if (!(minY <= maxY) || maxY < -1.0f) return false;  // NaN or above row 0
+  const float lo = std::max(0.0f, minY - 1.0f) / kBucketRows;
+  const float hi = std::min(static_cast<float>(kMaxBuckets - 1), (maxY + 1.0f) / kBucketRows);
+  first = std::min(kMaxBuckets - 1, static_cast<int>(lo));
+  last = static_cast<int>(hi);
+  return true;
+}
+
+}  // namespace
+
 ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts)
-    : batch_(batch), fonts_(fonts), tables_(std::make_unique<Tables>()) {}
+    : tables_(std::make_unique<Tables>()) {
+  const auto& vertices = batch.vertices(Space::Screen);
+  for (const DrawRange& range : batch.ranges()) {
+    if (range.space != Space::Screen || range.count == 0) continue;
+    const UnlitVertex* v = vertices.data() + range.first;
+    const FontAtlas::Coverage* atlas =
+        range.texture != 0 ? fonts.coverageOf(range.texture) : nullptr;
+    const int step = atlas != nullptr ? 6 : 3;
+    for (GLsizei i = 0; i + step <= range.count; i += step) {
+      const UnlitVertex* p = v + i;
+      const float minY = atlas != nullptr ? p[0].y : std::min({p[0].y, p[1].y, p[2].y});
+      const float maxY = atlas != nullptr ? p[2].y : std::max({p[0].y, p[1].y, p[2].y});
+      int first = 0, last = 0;
+      if (!bucketsOf(minY, maxY, first, last)) continue;
+      if (buckets_.size() <= static_cast<std::size_t>(last)) buckets_.resize(last + 1);
+      const auto index = static_cast<std::uint32_t>(primitives_.size());
+      for (int b = first; b <= last; ++b) buckets_[b].push_back(index);
+      primitives_.push_back({p, atlas});
+    }
+  }
+}
 
 ScreenCompositor::~ScreenCompositor() = default;
 
-void ScreenCompositor::drawRows(Image& image, int rowBegin, int rowEnd) {
-  const Rows rows{std::max(0, rowBegin), std::min(image.height, rowEnd)};
-  const auto& vertices = batch_.vertices(Space::Screen);
-  for (const DrawRange& range : batch_.ranges()) {
-    if (range.space != Space::Screen || range.count == 0) continue;
-    const UnlitVertex* v = vertices.data() + range.first;
-    if (range.texture != 0) {
-      const FontAtlas::Coverage& atlas = *fonts_.coverageOf(range.texture);
-      for (GLsizei i = 0; i + 6 <= range.count; i += 6)
-        drawGlyphQuad(v + i, atlas, *tables_, rows, image);
-      continue;
-    }
-    for (GLsizei i = 0; i + 3 <= range.count; i += 3)
-      drawTriangle(v[i], v[i + 1], v[i + 2], *tables_, rows, image);
+void ScreenCompositor::drawPrimitive(const Primitive& p, Image& image, int rowBegin, int rowEnd) {
+  const Rows rows{rowBegin, rowEnd};
+  if (p.atlas != nullptr) {
+    drawGlyphQuad(p.v, *p.atlas, *tables_, rows, image);
+  } else {
+    drawTriangle(p.v[0], p.v[1], p.v[2], *tables_, rows, image);
   }
+}
+
+void ScreenCompositor::drawRows(Image& image, int rowBegin, int rowEnd) {
+  const int begin = std::max(0, rowBegin), end = std::min(image.height, rowEnd);
+  if (begin >= end || buckets_.empty()) return;
+  const int first = begin / kBucketRows;
+  const int last = std::min((end - 1) / kBucketRows, static_cast<int>(buckets_.size()) - 1);
+  if (first > last) return;
+  const std::vector<std::uint32_t>* visit = &buckets_[first];
+  if (last > first) {  // each primitive once, in drawing order
+    merged_.clear();
+    for (int b = first; b <= last; ++b)
+      merged_.insert(merged_.end(), buckets_[b].begin(), buckets_[b].end());
+    std::sort(merged_.begin(), merged_.end());
+    merged_.erase(std::unique(merged_.begin(), merged_.end()), merged_.end());
+    visit = &merged_;
+  }
+  for (const std::uint32_t i : *visit) drawPrimitive(primitives_[i], image, begin, end);
 }
 
 }  // namespace scorpius::render

@@ -15,7 +15,9 @@
 // triangle and glyph quads of the font atlas; anything else (wide lines on screen, colour
 // gradients) leaves the whole screen pass to GL.
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "render/font_atlas.h"
 #include "render/image.h"
@@ -43,10 +45,22 @@ class ScreenCompositor {
 
   struct Tables;  // per-colour blend tables, built on first use
 
+  // One glyph quad (atlas set) or one triangle of the Screen ranges.
+  struct Primitive {
+    const UnlitVertex* v = nullptr;
+    const FontAtlas::Coverage* atlas = nullptr;
+  };
+
  private:
-  const VertexBatch& batch_;
-  const FontAtlas& fonts_;
+  void drawPrimitive(const Primitive& p, Image& image, int rowBegin, int rowEnd);
+
   std::unique_ptr<Tables> tables_;
+  std::vector<Primitive> primitives_;  // in drawing order
+  // Per 16-row bucket of the image, the indices (ascending) of the primitives that may reach
+  // it: a band of rows visits only its own few instead of every label's quads (45 bands x
+  // 1,500 quads of tests per 720p frame).
+  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::uint32_t> merged_;  // a call spanning buckets: their union, in order
 };
 
 }  // namespace scorpius::render

@@ -37,7 +37,8 @@ void MatchServer::say(const std::string& line) const {
 std::unique_ptr<protocol::AgentPort> MatchServer::connectInProcess() {
   auto pair = makeInProcessPair(doorbell_, nextInProcessId_++,
                                 static_cast<std::size_t>(params_.maxMessageBytes));
-  peers_.push_back({std::move(pair.server), addAgent(state_), {}, {}, 0, true});
+  peers_.push_back({std::move(pair.server), addAgent(state_), {}, {}, 0, true, {}});
+  peers_.back().source = peers_.back().conn->describe() + " message";
   return std::move(pair.agent);
 }
 
@@ -60,7 +61,9 @@ void MatchServer::acceptTcp() {
                       {},
                       {},
                       0,
-                      true});
+                      true,
+                      {}});
+    peers_.back().source = peers_.back().conn->describe() + " message";
     say("agent connected: tcp " + socket->peer);
   }
 }
@@ -153,7 +156,7 @@ bool MatchServer::parseOne(Peer& peer, const std::string& message) {
                    std::to_string(params_.maxMessageBytes));
     return false;
   }
-  const std::string source = peer.conn->describe() + " message";
+  const std::string& source = peer.source;
   // Syntax and nesting first, with the server's depth limit (no tree is built).
   protocol::SExprReader reader(message, config_.maxNestingDepth);
   protocol::SExprReader::Token t;

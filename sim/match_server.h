@@ -69,6 +69,7 @@ class MatchServer {
     std::deque<Parsed> inbox;
     int missedSyncs = 0;
     bool alive = true;
+    std::string source;  // "<describe()> message": names the agent in parse errors
   };
 
   void acceptTcp();

@@ -18,40 +18,68 @@ void addNoise(const SimParams& p, SimState& s, protocol::Polar& pol) {
   pol.vertical_deg += s.rng.gaussian(0.0, v.vSigma_deg);
 }
 
+// Camera-relative polar coordinates of a point seen from an eye at `eye` (no noise), degrees.
+protocol::Polar polarFrom(const Eigen::Vector3d& eye, double pan, double tilt,
+                          const Eigen::Vector3d& point) {
+  const Eigen::Vector3d d = point - eye;
+  const double horizontal2 = d.x() * d.x() + d.y() * d.y();
+  const double horizontal = std::sqrt(horizontal2);
+  protocol::Polar pol;
+  pol.dist_m = std::sqrt(horizontal2 + d.z() * d.z());
+  double h = std::atan2(d.y(), d.x()) - pan;  // pan is within [-pi, pi]: one wrap suffices
+  if (h > std::numbers::pi) h -= 2 * std::numbers::pi;
+  if (h < -std::numbers::pi) h += 2 * std::numbers::pi;
+  pol.horizontal_deg = h * kDeg;
+  pol.vertical_deg = (std::atan2(d.z(), horizontal) - tilt) * kDeg;
+  return pol;
+}
+
+// One agent's camera for one cycle: the eye and the pan's cosine and sine, computed once for
+// every point it looks at (they were computed per point before: the same values).
+struct Camera {
+  Camera(const SimParams& p, const AgentBody& a)
+      : eye(a.pos_m - a.visionCalibration_m),  // rel = point - pos + calibration
+        pan(a.pan_rad),
+        tilt(a.tilt_rad),
+        cosPan(std::cos(a.pan_rad)),
+        sinPan(std::sin(a.pan_rad)),
+        halfSpace(p.profile.vision.halfAngleH_deg <= 90.0) {}
+  Eigen::Vector3d eye;
+  double pan, tilt, cosPan, sinPan;
+  bool halfSpace;  // the cone is at most a half-space: what lies behind is rejected early
+};
+
 // The observation of a point when it is inside the cone, with noise; nullopt otherwise.
-std::optional<protocol::Polar> observe(const SimParams& p, SimState& s, const AgentBody& a,
+std::optional<protocol::Polar> observe(const SimParams& p, SimState& s, const Camera& c,
                                        const Eigen::Vector3d& point) {
-  const Eigen::Vector3d eye = a.pos_m - a.visionCalibration_m;  // rel = point - pos + calibration
-  // Cheap rejection of what lies behind the camera when the cone is at most a half-space.
-  if (p.profile.vision.halfAngleH_deg <= 90.0 &&
-      (point.x() - eye.x()) * std::cos(a.pan_rad) + (point.y() - eye.y()) * std::sin(a.pan_rad) <
-          0.0) {
+  if (c.halfSpace &&
+      (point.x() - c.eye.x()) * c.cosPan + (point.y() - c.eye.y()) * c.sinPan < 0.0) {
     return std::nullopt;
   }
-  AgentBody shifted;
-  shifted.pos_m = eye;
-  shifted.pan_rad = a.pan_rad;
-  shifted.tilt_rad = a.tilt_rad;
-  protocol::Polar pol = polarOf(shifted, point);
+  protocol::Polar pol = polarFrom(c.eye, c.pan, c.tilt, point);
   if (!inViewCone(p, pol)) return std::nullopt;
   addNoise(p, s, pol);
   return pol;
 }
 
-protocol::Vision see(const SimParams& p, SimState& s, AgentSlot slot) {
+protocol::Vision see(const SimParams& p, SimState& s, AgentSlot slot,
+                     const std::array<Landmark, 8>& marks) {
   const AgentBody& a = s.agents[slot];
+  const Camera camera(p, a);
   protocol::Vision v;
   v.landmarks.reserve(8);
   if (p.profile.vision.seePlayers) v.players.reserve(s.agents.size());
-  for (const Landmark& l : landmarks(p)) {
-    if (auto pol = observe(p, s, a, l.pos_m)) v.landmarks.push_back({std::string(l.name), *pol});
+  for (const Landmark& l : marks) {
+    if (auto pol = observe(p, s, camera, l.pos_m)) {
+      v.landmarks.push_back({std::string(l.name), *pol});
+    }
   }
-  v.ball = observe(p, s, a, s.ball.pos_m);
+  v.ball = observe(p, s, camera, s.ball.pos_m);
   if (p.profile.vision.seePlayers) {
     for (AgentSlot o = 0; o < s.agents.size(); ++o) {
       const AgentBody& other = s.agents[o];
       if (o == slot || !other.connected || !other.hasBody || other.id.unum == 0) continue;
-      if (auto pol = observe(p, s, a, other.pos_m)) {
+      if (auto pol = observe(p, s, camera, other.pos_m)) {
         v.players.push_back({other.teamName, other.id.unum, {{"", *pol}}});
       }
     }
@@ -115,17 +143,7 @@ std::array<Landmark, 8> landmarks(const SimParams& p) {
 }
 
 protocol::Polar polarOf(const AgentBody& a, const Eigen::Vector3d& point) {
-  const Eigen::Vector3d d = point - a.pos_m;
-  const double horizontal2 = d.x() * d.x() + d.y() * d.y();
-  const double horizontal = std::sqrt(horizontal2);
-  protocol::Polar pol;
-  pol.dist_m = std::sqrt(horizontal2 + d.z() * d.z());
-  double h = std::atan2(d.y(), d.x()) - a.pan_rad;  // pan is within [-pi, pi]: one wrap suffices
-  if (h > std::numbers::pi) h -= 2 * std::numbers::pi;
-  if (h < -std::numbers::pi) h += 2 * std::numbers::pi;
-  pol.horizontal_deg = h * kDeg;
-  pol.vertical_deg = (std::atan2(d.z(), horizontal) - a.tilt_rad) * kDeg;
-  return pol;
+  return polarFrom(a.pos_m, a.pan_rad, a.tilt_rad, point);
 }
 
 bool inViewCone(const SimParams& p, const protocol::Polar& pol) {
@@ -138,6 +156,8 @@ std::vector<AgentPercept> buildPercepts(const SimParams& p, SimState& s) {
   std::vector<AgentPercept> out;
   const bool vision = s.cycle % p.profile.vision.intervalCycles == 0;
   const bool agentState = s.cycle % p.profile.agentStateIntervalCycles == 0;
+  const std::array<Landmark, 8> marks = landmarks(p);
+  out.reserve(s.agents.size());
   for (AgentSlot slot = 0; slot < s.agents.size(); ++slot) {
     AgentBody& a = s.agents[slot];
     if (!a.connected || !a.hasBody) continue;
@@ -150,7 +170,7 @@ std::vector<AgentPercept> buildPercepts(const SimParams& p, SimState& s) {
           static_cast<int>(std::lround(a.pan_rad * kDeg)),
           static_cast<int>(std::lround(a.tilt_rad * kDeg)), a.battery, 23.0};
     }
-    if (vision) ap.percept.vision = see(p, s, slot);
+    if (vision) ap.percept.vision = see(p, s, slot, marks);
     out.push_back(std::move(ap));
   }
   return out;

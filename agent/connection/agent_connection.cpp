@@ -8,7 +8,10 @@
 namespace scorpius::agent {
 
 AgentConnection::AgentConnection(protocol::AgentPort& port, ConnectionConfig config)
-    : port_(port), config_(std::move(config)) {
+    : port_(port),
+      config_(std::move(config)),
+      who_(config_.teamName + " #" + std::to_string(config_.unum)),
+      perceptSource_(who_ + ": perceptor message") {
   id_.unum = static_cast<std::uint8_t>(config_.unum);
 }
 
@@ -27,8 +30,7 @@ Result<std::optional<Polled>> AgentConnection::poll(std::chrono::milliseconds ti
   auto got = port_.receive(timeout);
   if (!got) return got.error();
   if (!got.value()) return std::optional<Polled>{};
-  const std::string who = config_.teamName + " #" + std::to_string(config_.unum);
-  auto parsed = protocol::parsePercept(*got.value(), who + ": perceptor message");
+  auto parsed = protocol::parsePercept(*got.value(), perceptSource_);
   if (!parsed) return parsed.error();
   Polled out{std::move(parsed.value()), false};
   if (const auto& gs = out.percept.gameState; gs && gs->unum && gs->team != Side::Unknown) {
@@ -36,7 +38,7 @@ Result<std::optional<Polled>> AgentConnection::poll(std::chrono::milliseconds ti
   }
   switch (phase_) {
     case Phase::Idle:
-      return Error{who + ": perceptor message before (scene ...) was sent"};
+      return Error{who_ + ": perceptor message before (scene ...) was sent"};
     case Phase::SceneSent: {
       std::vector<protocol::Effector> init{protocol::InitCommand{config_.unum, config_.teamName}};
       phase_ = Phase::InitSent;

@@ -52,6 +52,8 @@ class AgentConnection {
 
   protocol::AgentPort& port_;
   ConnectionConfig config_;
+  std::string who_;            // "<team> #<unum>", for errors
+  std::string perceptSource_;  // names the percepts in parse errors (built once, not per cycle)
   Phase phase_ = Phase::Idle;
   PlayerId id_;
 };

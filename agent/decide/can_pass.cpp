@@ -45,23 +45,27 @@ std::vector<PathPoint> pathPoints(const BallState& launch, const Eigen::Vector2d
 
 // Opponent i against the path: the point with the least margin t(i) - t1(i).
 PassOpponentTrace checkOpponent(const PlayerBelief& o, const std::vector<PathPoint>& path,
-                                const PassTypeParams& type, double maxError, const AgentParams& p) {
+                                const PassTypeParams& type, double maxError, const AgentParams& p,
+                                std::vector<BoundedPoint>& order) {
   PassOpponentTrace out;
   out.opponent = o.id;
-  // travelTime(d) >= d / MaxSpeed, so a point whose bound cannot beat the least margin so far
-  // cannot with its exact time either (an exact prune, it changes no result). The point with
-  // the least bound goes first: the others then mostly fall to the prune.
+  // playerTimeLowerBound <= playerTimeTo, so a point whose bound cannot beat the least margin
+  // so far cannot with its exact time either (an exact prune, it changes no result).
   const auto reachAt = [&](const PathPoint& pt) {
     return p.players.opponentReach_m + type.E1_m + pt.along_m * std::tan(maxError);
   };
-  const auto boundAt = [&](const PathPoint& pt) {
-    const double gap = std::max(0.0, (pt.p - o.pos_m).norm() - reachAt(pt));
-    return p.players.reaction_s + gap / p.body.maxSpeed_mps - pt.ballTime_s;
-  };
-  LeastMargin least{kNever_s};
-  const auto visit = [&](int k) {
+  order.clear();
+  for (int k = 0; k < static_cast<int>(path.size()); ++k) {
     const PathPoint& pt = path[static_cast<std::size_t>(k)];
-    if (pt.overhead || least.pruned(boundAt(pt), k)) return;
+    if (pt.overhead) continue;
+    order.push_back({p.players.reaction_s +
+                         playerTimeLowerBound(o.pos_m, o.vel_mps, pt.p, reachAt(pt), p.body) -
+                         pt.ballTime_s,
+                     k});
+  }
+  LeastMargin least{kNever_s};
+  visitByBound(order, least, [&](int k) {
+    const PathPoint& pt = path[static_cast<std::size_t>(k)];
     const double t =
         p.players.reaction_s + playerTimeTo(o.pos_m, o.vel_mps, pt.p, reachAt(pt), p.body);
     if (!least.improves(t - pt.ballTime_s, k)) return;
@@ -69,21 +73,7 @@ PassOpponentTrace checkOpponent(const PlayerBelief& o, const std::vector<PathPoi
     out.p_m = pt.p;
     out.t_s = t;
     out.t1_s = pt.ballTime_s;
-  };
-  int first = -1;
-  double firstBound = kNever_s;
-  for (int k = 0; k < static_cast<int>(path.size()); ++k) {
-    const PathPoint& pt = path[static_cast<std::size_t>(k)];
-    if (pt.overhead) continue;
-    if (const double b = boundAt(pt); first < 0 || b < firstBound) {
-      first = k;
-      firstBound = b;
-    }
-  }
-  if (first >= 0) visit(first);
-  for (int k = 0; k < static_cast<int>(path.size()); ++k) {
-    if (k != first) visit(k);
-  }
+  });
   out.intercepts = least.value <= 0.0;
   return out;
 }
@@ -124,8 +114,10 @@ PassCandidateTrace canPass(const WorldModel& wm, const PlayerBelief& receiver,
   const auto path = pathPoints(launch, receiver.pos_m, out.t1_s, type, p);
   out.ballTime_s = path.empty() ? kNever_s : path.back().ballTime_s - out.t1_s;
   double minMargin = out.t2_s - out.t1_s;
+  std::vector<BoundedPoint> order;
+  order.reserve(path.size());
   for (const auto& o : wm.opponents) {
-    out.opponents.push_back(checkOpponent(o, path, type, request.maxPassError_rad, p));
+    out.opponents.push_back(checkOpponent(o, path, type, request.maxPassError_rad, p, order));
     minMargin = std::min(minMargin, out.opponents.back().t_s - out.opponents.back().t1_s);
   }
   out.receiverMargin_s = nearestOpponentTime(wm, receiver.pos_m, type.E1_m, p) +

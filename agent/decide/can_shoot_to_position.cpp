@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "agent/decide/time_models.h"
@@ -44,10 +46,6 @@ double speedAt(const ball::Trajectory& ball, double distance_m) {
   return ball.at(*t).vel_mps.head<2>().norm();
 }
 
-double speedAt(const BallState& s, double distance_m, const ball::BallModelParams& bm) {
-  return speedAt(ball::Trajectory(s, bm), distance_m);
-}
-
 bool clearsBlockers(const ball::Trajectory& ball, const std::vector<Blocker>& blockers,
                     const AgentParams& p) {
   for (const auto& b : blockers) {
@@ -58,25 +56,114 @@ bool clearsBlockers(const ball::Trajectory& ball, const std::vector<Blocker>& bl
   return true;
 }
 
-// Least power (bisection) that keeps arrivalSpeed at distance; above max when none does.
-double powerFor(const Eigen::Vector2d& ball, double dir, double elev, double distance,
-                double arrival, const AgentParams& p) {
-  if (elev <= 1e-6) {
-    const double v0 = ball::rollingLaunchSpeed(distance, arrival, p.ballModel);
-    return powerForSpeed(v0, false, p.body);
+// The highest point of a ball launched upwards at vz_mps: its first apex (later flights start
+// slower, drag takes from every one). With linear drag, z_max = h0 + vz/k - (g/k^2) ln(1 + k vz/g).
+double apexHeight(double vz_mps, const ball::BallModelParams& bm) {
+  const double k = bm.airDecay_per_s;
+  const double g = bm.gravity_mps2;
+  return bm.restHeight_m + vz_mps / k - g / (k * k) * std::log1p(k * vz_mps / g);
+}
+
+// One kick at a fixed direction and elevation, its power varied.
+struct Kick {
+  const Eigen::Vector2d& ball;
+  double dir, elev, distance, arrival;
+  const AgentParams& p;
+
+  [[nodiscard]] BallState launch(double power) const {
+    return launchedBall(ball, dir, elev, power, p);
   }
-  const double maxPower = p.body.maxKickForce;
-  if (speedAt(launchedBall(ball, dir, elev, maxPower, p), distance, p.ballModel) < arrival) {
-    return maxPower * 2.0;
+  // The arrival speed of this power's ball; `flight` gets its trajectory.
+  [[nodiscard]] double speed(double power, std::optional<ball::Trajectory>& flight) const {
+    flight.emplace(launch(power), p.ballModel);
+    return speedAt(*flight, distance);
   }
-  double lo = 0.0, hi = maxPower;
+};
+
+// The least power on the bisection's grid (kPowerBisections halvings of [0, max]) whose ball
+// keeps arrivalSpeed, as the former 14-trajectory bisection found it, in far fewer
+// trajectories: regula falsi (Illinois) on the arrival speed first narrows a bracket
+// [lower, upper] of powers whose verdicts are known from real trajectories, then the
+// bisection runs its own steps unchanged and only asks the model for a midpoint inside the
+// bracket. The arrival speed grows with the power, so a midpoint at or above `upper` is
+// enough and one at or below `lower` is not, as its own trajectory would have said.
+// `flight` gets the trajectory of the returned power.
+double bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
+                      double maxSpeedMargin) {
+  constexpr int kMaxFalsiSteps = 8;
+  const double maxPower = kick.p.body.maxKickForce;
+  const double grid = maxPower / (1 << kPowerBisections);
+  double lower = 0.0, upper = maxPower;  // no ball at power 0; enough at max (checked)
+  double fLower = -kick.arrival, fUpper = maxSpeedMargin;  // arrival speed minus the wanted
+  std::optional<ball::Trajectory> upperFlight = std::move(flight);
+  int side = 0;
+  for (int i = 0; i < kMaxFalsiSteps && upper - lower > 0.5 * grid; ++i) {
+    double x = upper - fUpper * (upper - lower) / (fUpper - fLower);
+    if (!(x > lower && x < upper)) x = 0.5 * (lower + upper);
+    std::optional<ball::Trajectory> f;
+    const double v = kick.speed(x, f);
+    const double margin = v - kick.arrival;
+    if (v >= kick.arrival) {  // the former bisection's test
+      upper = x;
+      fUpper = margin;
+      upperFlight = std::move(f);
+      if (side > 0) fLower *= 0.5;  // Illinois: halve the stale end's weight
+      side = 1;
+    } else {
+      lower = x;
+      fLower = margin;
+      if (side < 0) fUpper *= 0.5;
+      side = -1;
+    }
+  }
+  double lo = 0.0, hi = maxPower;  // `upperFlight` stays the trajectory of `upper`
   for (int i = 0; i < kPowerBisections; ++i) {
     const double mid = 0.5 * (lo + hi);
-    const bool enough =
-        speedAt(launchedBall(ball, dir, elev, mid, p), distance, p.ballModel) >= arrival;
-    (enough ? hi : lo) = mid;
+    bool isEnough = false;
+    if (mid >= upper) {
+      isEnough = true;
+    } else if (mid > lower) {
+      std::optional<ball::Trajectory> f;
+      isEnough = kick.speed(mid, f) >= kick.arrival;
+      if (isEnough) upperFlight = std::move(f);
+      (isEnough ? upper : lower) = mid;
+    }
+    (isEnough ? hi : lo) = mid;
+  }
+  if (hi == upper) {
+    flight = std::move(upperFlight);
+  } else {
+    flight.emplace(kick.launch(hi), kick.p.ballModel);
   }
   return hi;
+}
+
+// Least power (on the bisection's grid) that keeps arrivalSpeed at distance; above max when
+// none does. `flight` gets the trajectory of the kick the caller makes: at that power, or at
+// max when it is above max. Empty when the elevation cannot clear the blockers at any power
+// that arrives (the caller skips it): the ball rises no higher than its first apex.
+double powerFor(const Kick& kick, const std::vector<Blocker>& blockers,
+                std::optional<ball::Trajectory>& flight) {
+  const AgentParams& p = kick.p;
+  const double maxPower = p.body.maxKickForce;
+  if (kick.elev <= 1e-6) {
+    const double v0 = ball::rollingLaunchSpeed(kick.distance, kick.arrival, p.ballModel);
+    const double power = powerForSpeed(v0, false, p.body);
+    flight.emplace(kick.launch(std::min(power, maxPower)), p.ballModel);
+    return power;
+  }
+  const double atMax = kick.speed(maxPower, flight);
+  if (atMax < kick.arrival) return maxPower * 2.0;
+  // Every power that arrives passes the blockers (they stand short of the target); with an
+  // apex at or below the intercept height it passes them low enough to be taken.
+  constexpr double kApexSlack_m = 1e-9;  // rounding of the model's own height
+  if (!blockers.empty() && kick.arrival > 0.0 &&
+      apexHeight(flight->at(0.0).vel_mps.z(), p.ballModel) + kApexSlack_m <=
+          p.players.maxInterceptHeight_m) {
+    flight.reset();
+    return maxPower;
+  }
+  return bracketedPower(kick, flight, atMax - kick.arrival);
 }
 
 }  // namespace
@@ -96,21 +183,25 @@ ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest&
   const auto blockers = blockersOnPath(wm, ball, request.target_m, p);
   bool foundMin = false;
   for (double elev = 0.0; elev <= p.body.maxKickDegree_rad + 1e-9; elev += kElevationStep_rad) {
-    const double power =
-        request.fullPower ? p.body.maxKickForce
-                          : powerFor(ball, dir, elev, out.distance_m, request.arrivalSpeed_mps, p);
-    const BallState s = launchedBall(ball, dir, elev, std::min(power, p.body.maxKickForce), p);
-    const ball::Trajectory flight(s, p.ballModel);
-    if (!clearsBlockers(flight, blockers, p)) continue;
+    const Kick kick{ball, dir, elev, out.distance_m, request.arrivalSpeed_mps, p};
+    std::optional<ball::Trajectory> flight;
+    double power = p.body.maxKickForce;
+    if (request.fullPower) {
+      flight.emplace(kick.launch(power), p.ballModel);
+    } else {
+      power = powerFor(kick, blockers, flight);
+      if (!flight) continue;  // it cannot clear the blockers
+    }
+    if (!clearsBlockers(*flight, blockers, p)) continue;
     if (!foundMin) out.minElevation_rad = elev;
     foundMin = true;
-    const double arrival = speedAt(flight, out.distance_m);
+    const double arrival = speedAt(*flight, out.distance_m);
     if (power > p.body.maxKickForce || arrival + 1e-9 < request.arrivalSpeed_mps) continue;
     out.ok = true;
     out.refusal = Refusal::Accepted;
     out.elevation_rad = elev;
     out.power = std::max(power, 1.0);  // the server clamps powers below 1 up to 1
-    out.launchSpeed_mps = s.vel_mps.norm();
+    out.launchSpeed_mps = kick.launch(power).vel_mps.norm();
     out.arrivalSpeed_mps = arrival;
     return out;
   }

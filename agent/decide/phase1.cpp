@@ -1,9 +1,12 @@
 #include "agent/decide/phase1.h"
 
+#include <cmath>
+
 #include "agent/decide/can_dribble.h"
 #include "agent/decide/find_opponent_to_mark.h"
 #include "agent/decide/shoot_to_goal.h"
 #include "soccer/ball_model.h"
+#include "soccer/ball_trajectory.h"
 
 namespace scorpius::agent {
 namespace {
@@ -59,10 +62,12 @@ void writePhase1Trace(DecisionTrace& trace, const WorldModel& wm, const Phase1Re
   trace.ball.vel_mps.head<2>() = f.p(wm.ball.state.vel_mps.head<2>());
   trace.ballConfidence = wm.ball.confidence;
   trace.ballPath_m.clear();
-  if (wm.ball.known()) {
-    for (const auto& s : ball::predictPath(trace.ball, horizon_s, trace.pathStep_s, p.ballModel)) {
-      trace.ballPath_m.push_back(s.pos_m.head<2>());
-    }
+  // ball::predictPath's points, written straight into the trace's buffer (no path vector).
+  const double step = trace.pathStep_s;
+  if (wm.ball.known() && step > 0.0 && horizon_s >= 0.0) {
+    const int n = static_cast<int>(std::floor(horizon_s / step + 1e-9));
+    const ball::Trajectory path(trace.ball, p.ballModel);
+    for (int i = 0; i <= n; ++i) trace.ballPath_m.push_back(path.at(i * step).pos_m.head<2>());
   }
   trace.shoot = r.shoot;
   for (auto& t : trace.shoot.targets) mirror(f, t.shot);

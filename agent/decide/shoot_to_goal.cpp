@@ -65,47 +65,47 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
   t.goalie = goalie->id;
   const Eigen::Vector2d from = shot.pos_m.head<2>();
   const Eigen::Vector2d u = (t.shot.target_m - from).normalized();
-  struct Point {
-    Eigen::Vector2d xy;
-    double tb_s, reach_m, bound_s;  // ball time, goalie reach, a lower bound of the margin
-  };
-  std::vector<Point> points;
+  // Every point is bounded first without the ball model: the ball only ever slows down (drag,
+  // contacts, rolling), so its time to cover s is convex in s and at most the chord's
+  // (s / d) times its time to the line; the goalie's reach is at most his catch reach. With
+  // playerTimeLowerBound <= playerTimeTo no margin is below that bound. Only the points whose
+  // bound can still beat the least margin ask the trajectory, then the drive (exact prunes).
   const int steps = std::max(1, static_cast<int>(std::ceil(distance_m / kPathStep_m)));
-  points.reserve(static_cast<std::size_t>(steps));
+  const double maxReach = std::max(p.players.goalieReach_m, p.players.opponentReach_m);
+  constexpr double kSlack_s = 1e-9;  // rounding of the ball times against their chord
+  std::vector<BoundedPoint> order;
+  order.reserve(static_cast<std::size_t>(steps));
   for (int i = 1; i <= steps; ++i) {
-    const double s = distance_m * i / steps;
-    const auto tbi = path.timeToCover(s);
-    if (!tbi) break;
-    const Eigen::Vector2d xy = from + s * u;
-    const double reach = goalieReachAt(wm, xy, path.at(*tbi).pos_m.z(), p);
-    if (reach < 0.0) continue;
-    const double tb_i = *tbi + p.body.kickDelay_s;
-    // travelTime(d) >= d / MaxSpeed, so no point below its bound can beat the least margin.
-    const double gap = std::max(0.0, (xy - goalie->pos_m).norm() - reach);
-    points.push_back(
-        {xy, tb_i, reach, p.players.reaction_s + gap / p.body.maxSpeed_mps - (tb_i + t.Tr_s)});
+    const Eigen::Vector2d xy = from + (distance_m * i / steps) * u;
+    const double latestBall_s =
+        p.body.kickDelay_s + *tb * (static_cast<double>(i) / steps) + t.Tr_s + kSlack_s;
+    order.push_back(
+        {p.players.reaction_s +
+             playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, maxReach, p.body) -
+             latestBall_s,
+         i});
   }
   LeastMargin least{t.dt_s};
-  const auto visit = [&](int k) {
-    const Point& q = points[static_cast<std::size_t>(k)];
-    if (least.pruned(q.bound_s, k)) return;
-    const double tg_i = p.players.reaction_s +
-                        playerTimeTo(goalie->pos_m, goalie->vel_mps, q.xy, q.reach_m, p.body);
-    const double dt_i = tg_i - (q.tb_s + t.Tr_s);
-    if (!least.improves(dt_i, k)) return;
-    least = {dt_i, k};
+  visitByBound(order, least, [&](int i) {
+    const double s = distance_m * i / steps;
+    const auto tbi = path.timeToCover(s);
+    if (!tbi) return;
+    const Eigen::Vector2d xy = from + s * u;
+    const double reach = goalieReachAt(wm, xy, path.at(*tbi).pos_m.z(), p);
+    if (reach < 0.0) return;
+    const double tb_i = *tbi + p.body.kickDelay_s;
+    const double tgLow = p.players.reaction_s +
+                         playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, reach, p.body);
+    if (least.pruned(tgLow - (tb_i + t.Tr_s), i)) return;
+    const double tg_i =
+        p.players.reaction_s + playerTimeTo(goalie->pos_m, goalie->vel_mps, xy, reach, p.body);
+    const double dt_i = tg_i - (tb_i + t.Tr_s);
+    if (!least.improves(dt_i, i)) return;
+    least = {dt_i, i};
     t.dt_s = dt_i;
     t.Tg_s = tg_i;
-    t.Tb_s = q.tb_s;
-  };
-  const auto first =
-      std::min_element(points.begin(), points.end(),
-                       [](const Point& a, const Point& b) { return a.bound_s < b.bound_s; });
-  const int firstIndex = static_cast<int>(first - points.begin());
-  if (first != points.end()) visit(firstIndex);
-  for (int k = 0; k < static_cast<int>(points.size()); ++k) {
-    if (k != firstIndex) visit(k);
-  }
+    t.Tb_s = tb_i;
+  });
 }
 
 // Field players on the path stop a ball lower than maxInterceptHeight where they stand; the

@@ -33,6 +33,20 @@ double travelTime(double distance_m, const BodyParams& body, double v0_mps) {
   return t;
 }
 
+double travelTimeLowerBound(double distance_m, const BodyParams& body, double v0_mps) {
+  if (distance_m <= 0.0) return 0.0;
+  const double vT = body.maxSpeed_mps;
+  const double tau = body.driveTimeConstant_s;
+  const double v0 = std::clamp(v0_mps, 0.0, vT);
+  // vT t^2 + (v0 tau - d) t - d tau = 0, its positive root.
+  const double b = distance_m - v0 * tau;
+  const double t = (b + std::sqrt(b * b + 4.0 * vT * distance_m * tau)) / (2.0 * vT);
+  // travelTime's Newton steps come down onto the root from above, so they end at or above it;
+  // the slack covers the rounding of both.
+  constexpr double kSlack = 1e-9;
+  return std::max(0.0, t * (1.0 - kSlack) - kSlack);
+}
+
 double travelDistance(double t_s, const BodyParams& body) {
   const double tau = body.driveTimeConstant_s;
   return body.maxSpeed_mps * (t_s - tau * (1.0 - std::exp(-t_s / tau)));
@@ -45,6 +59,15 @@ double playerTimeTo(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
   if (dist <= reach_m) return 0.0;
   const double along = dist > 1e-9 ? vel.dot(d) / dist : 0.0;
   return travelTime(dist - reach_m, body, along);
+}
+
+double playerTimeLowerBound(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                            const Eigen::Vector2d& to, double reach_m, const BodyParams& body) {
+  const Eigen::Vector2d d = to - from;
+  const double dist = d.norm();
+  if (dist <= reach_m) return 0.0;
+  const double along = dist > 1e-9 ? vel.dot(d) / dist : 0.0;
+  return travelTimeLowerBound(dist - reach_m, body, along);
 }
 
 BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad, double elevation_rad,

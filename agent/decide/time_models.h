@@ -3,6 +3,9 @@
 // (the drive's first-order response, simspark-protocols.md §5.5.4), what ball a kick launches
 // (§5.5.3 scaled by the server profile), and our time to get behind the ball (the paper's Tr).
 
+#include <algorithm>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "agent/decide/agent_params.h"
@@ -14,6 +17,12 @@ namespace scorpius::agent {
 // Time to cover distance_m from speed v0 along the way: s(t) = vT t - (vT - v0) tau (1 - e^-t/tau).
 [[nodiscard]] double travelTime(double distance_m, const BodyParams& body, double v0_mps = 0.0);
 
+// A lower bound of travelTime, in closed form, for the makers' exact prunes: with
+// 1 - e^-x >= x / (1 + x), s(t) <= vT t - (vT - v0) tau t / (tau + t), whose root is a quadratic's.
+// Equal to d / vT for v0 = vT, and within about tau / 3 of the time for a player at rest.
+[[nodiscard]] double travelTimeLowerBound(double distance_m, const BodyParams& body,
+                                          double v0_mps = 0.0);
+
 // Distance covered in t seconds from rest at full drive.
 [[nodiscard]] double travelDistance(double t_s, const BodyParams& body);
 
@@ -21,6 +30,11 @@ namespace scorpius::agent {
 [[nodiscard]] double playerTimeTo(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
                                   const Eigen::Vector2d& to, double reach_m,
                                   const BodyParams& body);
+
+// A lower bound of playerTimeTo (travelTimeLowerBound on the same distance and speed).
+[[nodiscard]] double playerTimeLowerBound(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                                          const Eigen::Vector2d& to, double reach_m,
+                                          const BodyParams& body);
 
 // The ball right after a kick from `ball` towards direction_rad (own frame).
 [[nodiscard]] BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad,
@@ -53,5 +67,26 @@ struct LeastMargin {
     return lowerBound > value || (lowerBound == value && !(index >= 0 && i < index));
   }
 };
+
+// A candidate point of a path with a lower bound of its margin.
+struct BoundedPoint {
+  double bound;
+  int index;
+  bool operator<(const BoundedPoint& o) const {
+    return bound < o.bound || (bound == o.bound && index < o.index);
+  }
+};
+
+// Visits the points in ascending order of their bounds, skipping those whose bound cannot
+// improve `least` (which `visit(index)` updates): the first visits find the least margin, the
+// rest then fall to the prune, and once one bound is above the least margin all later are.
+template <typename Visit>
+void visitByBound(std::vector<BoundedPoint>& points, const LeastMargin& least, Visit&& visit) {
+  std::sort(points.begin(), points.end());
+  for (const BoundedPoint& b : points) {
+    if (b.bound > least.value) break;
+    if (!least.pruned(b.bound, b.index)) visit(b.index);
+  }
+}
 
 }  // namespace scorpius::agent

@@ -45,14 +45,22 @@ Result<std::vector<StrategyEngine::RuleConclusion>> StrategyEngine::ruleConclusi
 
 std::vector<std::string> StrategyEngine::firedRules(const StrategyDecision& d) const {
   std::vector<std::string> fired;
+  firedRules(d, fired);
+  return fired;
+}
+
+void StrategyEngine::firedRules(const StrategyDecision& d, std::vector<std::string>& out) const {
+  std::size_t n = 0;
   for (const RuleConclusion& r : rules_) {
     const double degree = d.memberships[r.term];
     if (!(degree > 0.0)) continue;
     char buf[16];
     std::snprintf(buf, sizeof buf, " @%.2f", degree);
-    fired.push_back(r.text + buf);
+    if (n == out.size()) out.emplace_back();
+    out[n].assign(r.text).append(buf);  // an existing string keeps its storage
+    ++n;
   }
-  return fired;
+  out.resize(n);
 }
 
 Result<StrategyEngine> StrategyEngine::load(const std::string& fllPath,

@@ -45,6 +45,8 @@ class StrategyEngine {
   // strategy term, so that term's activation is the rule's firing degree (checked at load).
   // Costs no inference, so lookup() callers can trace rules every cycle.
   [[nodiscard]] std::vector<std::string> firedRules(const StrategyDecision& d) const;
+  // The same list written over `out` (its strings reused), for a caller that traces every cycle.
+  void firedRules(const StrategyDecision& d, std::vector<std::string>& out) const;
 
   [[nodiscard]] FuzzyEngine& engine() { return engine_; }
   [[nodiscard]] const LookupSurface& surface() const { return *surface_; }

@@ -1,6 +1,7 @@
 #include "agent/play/action_selection.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace scorpius::agent {
 namespace {
@@ -105,8 +106,12 @@ Selection selectAction(const SelectionInputs& in, std::vector<CheckTrace>& check
   const auto run = [&](const auto& list) -> Selection {
     for (const Check& c : list) {
       Verdict v = c.run(in);
-      checks.push_back({std::string(c.name), v.applies, v.reason});
-      if (v.applies) return {c.action, std::move(v.reason)};
+      if (!v.applies) {  // the reason lives on only in the trace
+        checks.push_back({std::string(c.name), false, std::move(v.reason)});
+        continue;
+      }
+      checks.push_back({std::string(c.name), true, v.reason});
+      return {c.action, std::move(v.reason)};
     }
     return {list.back().action, "fallback"};
   };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "agent/skills/basic_skills.h"
 
@@ -45,11 +46,13 @@ GoalieAction selectGoalieAction(const GoalieInputs& in, std::vector<CheckTrace>&
                                 std::string& reason) {
   for (const GoalieCheck& c : kGoalie) {
     GoalieVerdict v = c.run(in);
-    checks.push_back({std::string(c.name), v.applies, v.reason});
-    if (v.applies) {
-      reason = std::move(v.reason);
-      return c.action;
+    if (!v.applies) {  // the reason lives on only in the trace
+      checks.push_back({std::string(c.name), false, std::move(v.reason)});
+      continue;
     }
+    checks.push_back({std::string(c.name), true, v.reason});
+    reason = std::move(v.reason);
+    return c.action;
   }
   return GoalieAction::Guard;
 }

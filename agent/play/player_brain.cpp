@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "agent/decide/can_dribble.h"
@@ -50,18 +52,57 @@ bool isKick(PlayAction a) {
          a == PlayAction::Clear;
 }
 
+// Empties a buffer but keeps its storage (a moved-from vector or string is empty).
+template <typename Buffer>
+Buffer emptied(Buffer&& b) {
+  b.clear();
+  return std::move(b);
+}
+
+// Starts the cycle's trace: every field as DecisionTrace{} has it, but the storage of the
+// last cycle's vectors and strings is kept, so that a cycle does not free and allocate them
+// again. strategy.firedRules keeps its strings as well, for assess() to overwrite in place
+// (it rewrites the list every cycle).
+void startTrace(DecisionTrace& t) {
+  auto path = std::move(t.ballPath_m);
+  auto targets = std::move(t.shoot.targets);
+  auto candidates = std::move(t.pass.candidates);
+  auto inCone = std::move(t.dribble.opponentsInCone);
+  auto markCandidates = std::move(t.mark.candidates);
+  auto fired = std::move(t.strategy.firedRules);
+  auto checks = std::move(t.checks);
+  auto skills = std::move(t.skills);
+  auto action = std::move(t.action), reason = std::move(t.reason), said = std::move(t.say);
+  t = DecisionTrace{};
+  t.ballPath_m = emptied(std::move(path));
+  t.shoot.targets = emptied(std::move(targets));
+  t.pass.candidates = emptied(std::move(candidates));
+  t.dribble.opponentsInCone = emptied(std::move(inCone));
+  t.mark.candidates = emptied(std::move(markCandidates));
+  t.strategy.firedRules = std::move(fired);
+  t.checks = emptied(std::move(checks));
+  t.skills = emptied(std::move(skills));
+  t.action = emptied(std::move(action));
+  t.reason = emptied(std::move(reason));
+  t.say = emptied(std::move(said));
+}
+
 }  // namespace
 
 PlayerBrain::PlayerBrain(const PlayAssets& assets, PlaySwitches switches)
     : assets_(assets), switches_(switches) {}
 
-PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& trace) const {
+PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& trace) {
   const AgentParams& p = assets_.params;
   Situation s;
-  std::vector<PlayerSnapshot> ours{{wm.self, wm.me.pos_m, wm.me.vel_mps}};
-  for (const auto& t : wm.teammates) ours.push_back({t.id, t.pos_m, t.vel_mps});
-  std::vector<PlayerSnapshot> all = ours;
-  for (const auto& o : wm.opponents) all.push_back({o.id, o.pos_m, o.vel_mps});
+  // Every player we believe in, ours first (we are index 0): the head of the list is ours.
+  players_.clear();
+  players_.push_back({wm.self, wm.me.pos_m, wm.me.vel_mps});
+  for (const auto& t : wm.teammates) players_.push_back({t.id, t.pos_m, t.vel_mps});
+  const std::size_t oursCount = players_.size();
+  for (const auto& o : wm.opponents) players_.push_back({o.id, o.pos_m, o.vel_mps});
+  const std::span<const PlayerSnapshot> all(players_);
+  const std::span<const PlayerSnapshot> ours = all.first(oursCount);
 
   const double slow = p.dribble.maxBallControllableSpeed_mps;
   const double t = ball::timeUntilSpeedBelow(wm.ball.state, slow, p.ballModel);
@@ -82,7 +123,7 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
     s.strategyValue = d.value;
     st.membership = d.memberships;
     st.chosen = static_cast<int>(d.strategy);
-    st.firedRules = assets_.strategy.firedRules(d);
+    assets_.strategy.firedRules(d, st.firedRules);
     const ShiftedArea area =
         strategicArea(assets_.formation, wm.self.unum, d.value, ball.pos_m, wm.field);
     s.area = area.area;
@@ -94,6 +135,7 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
       s.runSpot = finishingSpot(wm.field, slot, ball.pos_m, assets_.params.attack);
     }
   } else {  // the previous version: a static formation, Careful for ever
+    st.firedRules.clear();
     st.membership = {0.0, 1.0, 0.0, 0.0};
     st.chosen = static_cast<int>(Strategy::Careful);
     s.area = slot.area;
@@ -134,7 +176,7 @@ Phase1Inputs PlayerBrain::phase1Inputs(const WorldModel& wm, const Situation& s)
 }
 
 void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) {
-  trace = DecisionTrace{};
+  startTrace(trace);
   findBall(wm, assets_.params, a, trace.skills);
   const Situation s = assess(wm, trace);
   const SetPlay play = setPlayOf(wm.playMode, wm.self.side);
@@ -188,8 +230,10 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
     // (match statistics and overlays read the chosen candidate).
     if (committed_ == PlayAction::Pass) trace.pass = committedPass_;
     ++committedCycles_;
-    trace.action = std::string(playActionName(committed_));
-    trace.reason = "carrying on for " + std::to_string(committedCycles_) + " cycles";
+    trace.action = playActionName(committed_);
+    trace.reason.assign("carrying on for ")
+        .append(std::to_string(committedCycles_))
+        .append(" cycles");
     trace.checks.push_back({"Commit", true, trace.reason});
     kick_.run(wm, order_, p, a, trace.skills);
     return;
@@ -223,19 +267,21 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            shotPass.reason,
                            s.runSpot.has_value(),
                            blockedShot};
-  std::vector<CheckTrace> checks;
-  const Selection sel = selectAction(in, checks);
+  // The checks go straight into the trace (nothing else writes trace.checks on this path).
+  const std::size_t firstCheck = trace.checks.size();
+  Selection sel = selectAction(in, trace.checks);
+  const std::string_view lastCheck =
+      trace.checks.size() > firstCheck ? std::string_view(trace.checks.back().name) : "";
   // PassToShooter plays its own candidate, and the trace says so (overlays draw the chosen).
-  if (!checks.empty() && checks.back().name == "PassToShooter") r.pass.chosen = shotPass.candidate;
+  if (lastCheck == "PassToShooter") r.pass.chosen = shotPass.candidate;
   writePhase1Trace(trace, wm, r, p);
-  trace.checks.insert(trace.checks.end(), checks.begin(), checks.end());
   // ShootAnyway kicks at its target; the trace keeps the DM's own verdict (no dt > 0).
-  if (!checks.empty() && checks.back().name == "ShootAnyway") {
+  if (lastCheck == "ShootAnyway") {
     r.shoot.ok = true;
     r.shoot.chosen = blockedShot;
   }
-  trace.action = std::string(playActionName(sel.action));
-  trace.reason = sel.reason;
+  trace.action = playActionName(sel.action);
+  trace.reason = std::move(sel.reason);
   if (isKick(sel.action)) {
     kickWith(wm, sel.action, r, a, trace);
     return;
@@ -259,7 +305,7 @@ void PlayerBrain::playGoalie(const WorldModel& wm, const Situation& s, bool mayP
                                                                    : PlayMode::GoalKickRight);
   const GoalieInputs in{wm, assets_.params, mayPlayBall && s.nearest, goalKick};
   const GoalieAction act = selectGoalieAction(in, trace.checks, trace.reason);
-  trace.action = std::string(kGoalie[static_cast<std::size_t>(act)].name);
+  trace.action = kGoalie[static_cast<std::size_t>(act)].name;
   if (act == GoalieAction::Clear) {
     kickWith(wm, PlayAction::Clear, Phase1Result{}, a, trace);
     return;

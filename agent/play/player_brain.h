@@ -6,6 +6,7 @@
 // that carries it out. Everything it decided goes into the cycle's DecisionTrace.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -15,6 +16,7 @@
 #include "agent/play/play_assets.h"
 #include "agent/skills/action.h"
 #include "agent/skills/kick_to_skill.h"
+#include "agent/strategy/ball_ownership.h"
 #include "agent/strategy/role.h"
 #include "agent/world/world_model.h"
 #include "soccer/decision_trace.h"
@@ -49,7 +51,7 @@ class PlayerBrain {
     std::optional<Eigen::Vector2d> runSpot;  // attack_play.h finishing spot, own frame
   };
 
-  [[nodiscard]] Situation assess(const WorldModel& wm, DecisionTrace& trace) const;
+  [[nodiscard]] Situation assess(const WorldModel& wm, DecisionTrace& trace);
   [[nodiscard]] Phase1Inputs phase1Inputs(const WorldModel& wm, const Situation& s) const;
   void playField(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
                  DecisionTrace& trace);
@@ -73,6 +75,8 @@ class PlayerBrain {
   double indirectKick_s_ = -1e9;  // server time of our last kick in an indirect restart
   double indirectMode_s_ = -1e9;  // server time we last saw an indirect restart mode
   [[nodiscard]] bool carryingOn(const WorldModel& wm) const;
+  // assess()'s list of every player believed in, kept so a cycle does not allocate it.
+  std::vector<PlayerSnapshot> players_;
 };
 
 }  // namespace scorpius::agent

@@ -11,6 +11,7 @@ constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 std::vector<protocol::Effector> toEffectors(const Action& a, bool sync) {
   std::vector<protocol::Effector> out;
+  out.reserve(7);  // every command below at most once: one allocation, not a growing vector
   if (a.beam)
     out.emplace_back(protocol::BeamCommand{a.beam->x(), a.beam->y(), a.beam->z() * kToDeg});
   if (a.drive) out.emplace_back(protocol::DriveCommand{a.drive->x(), a.drive->y(), a.drive->z()});

@@ -51,24 +51,25 @@ Status Team::step() {
 // Answers every percept that arrived (one per server cycle), so each cycle gets its (syn).
 Status Team::stepPlayer(std::size_t i) {
   Player& pl = players_[i];
-  const std::string who = "team " + config_.name + " #" + std::to_string(i + 1);
+  // Named only when there is an error to report: a cycle should not build strings.
+  const auto who = [&] { return "team " + config_.name + " #" + std::to_string(i + 1); };
   std::chrono::milliseconds wait = config_.pollTimeout;
   for (;;) {
     auto got = pl.conn->poll(wait);
     wait = std::chrono::milliseconds(0);
-    if (!got) return Error{who + ": " + got.error().message};
+    if (!got) return Error{who() + ": " + got.error().message};
     if (!got.value()) return Ok{};
     pl.world->update(got.value()->percept);
     if (!got.value()->yourTurn) continue;
     const Side side = pl.conn->id().side;
     if (config_.hint != Side::Unknown && side != config_.hint) {
-      return Error{who + ": the server gave side " + std::string(sideName(side)) + ", expected " +
+      return Error{who() + ": the server gave side " + std::string(sideName(side)) + ", expected " +
                    std::string(sideName(config_.hint))};
     }
     Action a;
     pl.brain->decide(pl.world->model(), a, traces_[i]);
     if (a.panTilt_rad) pl.world->notePanTilt(a.panTilt_rad->x(), a.panTilt_rad->y());
-    if (Status s = pl.conn->send(a); !s) return Error{who + ": " + s.error().message};
+    if (Status s = pl.conn->send(a); !s) return Error{who() + ": " + s.error().message};
     ++decisions_;
   }
 }

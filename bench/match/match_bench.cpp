@@ -135,12 +135,14 @@ FullRun runEmbedded(const Options& o) {
 }
 
 struct SplitRun {
-  double agents = 0, server = 0;  // wall seconds in Team::step (both teams) and runCycle
+  double agents = 0, server = 0;        // wall seconds in Team::step (both teams) and runCycle
+  double agentsCpu = 0, serverCpu = 0;  // the same in CPU seconds: the figures under load
   int scoreLeft = 0, scoreRight = 0;
 };
 
 std::vector<std::unique_ptr<protocol::AgentPort>> elevenPorts(sim::MatchServer& server) {
   std::vector<std::unique_ptr<protocol::AgentPort>> ports;
+  ports.reserve(11);
   for (int i = 0; i < 11; ++i) ports.push_back(server.connectInProcess());
   return ports;
 }
@@ -163,21 +165,30 @@ SplitRun runSplit(const Options& o) {
   };
   while (!finished()) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = Stopwatch::cpuNow();
     if (Status s = (*left)->step(); !s) fail(s.error().message);
     if (Status s = (*right)->step(); !s) fail(s.error().message);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = Stopwatch::cpuNow();
     server.runCycle();
     const auto t2 = std::chrono::steady_clock::now();
+    const double c2 = Stopwatch::cpuNow();
     r.agents += std::chrono::duration<double>(t1 - t0).count();
     r.server += std::chrono::duration<double>(t2 - t1).count();
+    r.agentsCpu += c1 - c0;
+    r.serverCpu += c2 - c1;
   }
   r.scoreLeft = server.state().referee.scoreLeft;
   r.scoreRight = server.state().referee.scoreRight;
   return r;
 }
 
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+
 // Baseline: the server alone, 22 agents that only answer (syn), the same number of cycles.
-double runSilentServer(std::uint32_t cycles, std::uint64_t seed) {
+Timing runSilentServer(std::uint32_t cycles, std::uint64_t seed) {
   sim::MatchServerConfig quiet;
   quiet.log = [](const std::string&) {};
   sim::MatchServer server(sim::defaultSimParams(), seed, quiet);
@@ -203,7 +214,7 @@ double runSilentServer(std::uint32_t cycles, std::uint64_t seed) {
   });
   const Stopwatch w;
   for (std::uint32_t k = 0; k < cycles; ++k) cycleWith([](std::size_t) { return "(syn)"; });
-  return w.wall();
+  return {w.wall(), w.cpu()};
 }
 
 double loadAverage() {
@@ -243,14 +254,18 @@ int main(int argc, char** argv) {
         "%%)\n",
         split.scoreLeft, split.scoreRight, split.agents, 100.0 * split.agents / total, split.server,
         100.0 * split.server / total);
+    std::printf("  split in CPU time: agents %.3f s, server %.3f s\n", split.agentsCpu,
+                split.serverCpu);
     if (split.scoreLeft != full.scoreLeft || split.scoreRight != full.scoreRight) {
       std::printf("  warning: the split match ended with another score than the embedded one\n");
     }
   }
-  const double silent = runSilentServer(full.cycles, o.seed);
+  const Timing quiet = runSilentServer(full.cycles, o.seed);
+  const double silent = quiet.wall;
   std::printf(
-      "  baseline: server alone, 22 (syn)-only agents, %u cycles: %.3f s wall (%.0f cycles/s)\n",
-      full.cycles, silent, full.cycles / silent);
+      "  baseline: server alone, 22 (syn)-only agents, %u cycles: %.3f s wall, %.3f s CPU (%.0f "
+      "cycles/s)\n",
+      full.cycles, silent, quiet.cpu, full.cycles / silent);
   std::printf("  match / baseline: %.2f; target: a 600 s match in at most 3 s (200x real time)\n",
               full.playWall / silent);
   std::printf(
@@ -258,12 +273,14 @@ int main(int argc, char** argv) {
       "\"result_hash\":\"%016llx\",\"state_hash\":\"%016llx\",\"setup_wall_s\":%.3f,\"wall_s\":%."
       "3f,\"cpu_s\":%.3f,"
       "\"cycles_per_s\":%.0f,\"x_real_time\":%.1f,\"agents_s\":%.3f,\"server_s\":%.3f,"
+      "\"agents_cpu_s\":%.3f,\"server_cpu_s\":%.3f,"
       "\"baseline\":\"server alone with 22 syn-only agents\",\"baseline_wall_s\":%.3f,"
+      "\"baseline_cpu_s\":%.3f,"
       "\"ratio_to_baseline\":%.2f,\"target_wall_s\":3.0,\"load_average\":%.2f}\n",
       static_cast<unsigned long long>(o.seed), gameS, full.cycles, full.scoreLeft, full.scoreRight,
       static_cast<unsigned long long>(full.resultHash),
       static_cast<unsigned long long>(full.stateHash), full.setupWall, full.playWall, full.playCpu,
-      full.cycles / full.playWall, gameS / full.playWall, split.agents, split.server, silent,
-      full.playWall / silent, loadBefore);
+      full.cycles / full.playWall, gameS / full.playWall, split.agents, split.server,
+      split.agentsCpu, split.serverCpu, silent, quiet.cpu, full.playWall / silent, loadBefore);
   return 0;
 }

@@ -8,6 +8,7 @@
 // Usage: bench_overlays [--frames N] [--layers all|strategy,areas,...] [--png DIR] (writes the
 // last frame without and with overlays as DIR/plain.png and DIR/overlays.png, to look at)
 // [--gl-screen on] (screen overlays drawn by GL instead of RenderOptions::cpuScreenOverlays).
+// Frame sizes: "png_kib_plain" and "png_kib_overlays" (the last frame of each, default options).
 // Ends with one line of JSON.
 
 #include <algorithm>
@@ -49,12 +50,15 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Median thread CPU milliseconds of encodePng (the sink's default options) over `repeats` runs.
+// Median thread CPU milliseconds of a PngEncoder kept across frames like the sink's worker
+// keeps one (the sink's default options), over `repeats` runs after a first one.
 double encodeCpuMs(const render::Image& image, int repeats) {
   std::vector<double> ms;
+  render::PngEncoder encoder;
+  if (!encoder.encode(image)) std::exit(1);
   for (int i = 0; i < repeats; ++i) {
     const double c0 = threadCpuSeconds();
-    if (!render::encodePng(image)) std::exit(1);
+    if (!encoder.encode(image)) std::exit(1);
     ms.push_back(1e3 * (threadCpuSeconds() - c0));
   }
   std::sort(ms.begin(), ms.end());
@@ -142,9 +146,13 @@ int main(int argc, char** argv) {
   ro.camera = render::CameraKind::Broadcast;
   ro.assetDir = SCORPIUS_ASSET_DIR;
   ro.cpuScreenOverlays = !glScreen;
+  // One renderer per stream, as a monitor has: each keeps its own still-camera background
+  // (with the unchanged ground overlays in it), which alternating lists would invalidate.
   auto renderer = render::Renderer::create(ro);
-  if (!renderer) {
-    std::fprintf(stderr, "bench_overlays: %s\n", renderer.error().message.c_str());
+  auto rendererWith = render::Renderer::create(ro);
+  if (!renderer || !rendererWith) {
+    std::fprintf(stderr, "bench_overlays: %s\n",
+                 (renderer ? rendererWith : renderer).error().message.c_str());
     return 1;
   }
   render::Image image, imageWith;
@@ -158,7 +166,7 @@ int main(int argc, char** argv) {
     const auto t1 = Clock::now();
     const double c1 = threadCpuSeconds();
     const render::DrawList list = overlays::buildOverlays(f, traces, {}, options, theme);
-    if (!(*renderer)->renderInto(f, list, imageWith)) return 1;
+    if (!(*rendererWith)->renderInto(f, list, imageWith)) return 1;
     const auto t2 = Clock::now();
     const double c2 = threadCpuSeconds();
     plain += t1 - t0;
@@ -170,6 +178,8 @@ int main(int argc, char** argv) {
   const double ratio = fpsOverlays / fpsPlain;
   const double renderMsPlain = 1e3 * median(cpuPlain), renderMsWith = 1e3 * median(cpuWith);
   const double encodeMsPlain = encodeCpuMs(image, 9), encodeMsWith = encodeCpuMs(imageWith, 9);
+  const double kibPlain = static_cast<double>(render::encodePng(image)->size()) / 1024.0;
+  const double kibWith = static_cast<double>(render::encodePng(imageWith)->size()) / 1024.0;
   if (!pngDir.empty()) {
     for (const auto& [name, img] : {std::pair{"plain.png", &image}, {"overlays.png", &imageWith}}) {
       auto bytes = render::encodePng(*img);
@@ -187,11 +197,12 @@ int main(int argc, char** argv) {
   if (mkdtemp(dirTemplate) == nullptr) return 1;
   const std::filesystem::path tmp = dirTemplate;
   const PipelineInputs inputs{**renderer, base, traces, options, theme};
+  const PipelineInputs inputsWith{**rendererWith, base, traces, options, theme};
   std::vector<double> pipePlain, pipeOverlays;
   const int perRound = std::max(4, frames / 5);
   for (int round = 0; round < 5; ++round) {
     pipePlain.push_back(pipelineFps(inputs, round * perRound, perRound, false, tmp / "plain"));
-    pipeOverlays.push_back(pipelineFps(inputs, round * perRound, perRound, true, tmp / "with"));
+    pipeOverlays.push_back(pipelineFps(inputsWith, round * perRound, perRound, true, tmp / "with"));
   }
   std::filesystem::remove_all(tmp);
   const double pipelinePlain = median(pipePlain), pipelineOverlays = median(pipeOverlays);
@@ -215,15 +226,17 @@ int main(int argc, char** argv) {
       "encode "
       "%.2f ms without, %.2f ms with\n",
       renderMsPlain, renderMsWith, encodeMsPlain, encodeMsWith);
+  std::printf("PNG frame: %.1f KiB without overlays, %.1f KiB with\n", kibPlain, kibWith);
   std::printf("load average (1 min) %.2f, %d frames\n", load, frames);
   std::printf(
       "{\"bench\":\"overlays\",\"build_us\":%.1f,\"commands\":%zu,\"fps_plain\":%.1f,"
       "\"fps_overlays\":%.1f,\"ratio\":%.3f,\"pipeline_fps_plain\":%.1f,"
       "\"pipeline_fps_overlays\":%.1f,\"pipeline_ratio\":%.3f,\"target_ratio\":0.9,"
       "\"render_cpu_ms_plain\":%.2f,\"render_cpu_ms_overlays\":%.2f,\"encode_cpu_ms_plain\":%.2f,"
-      "\"encode_cpu_ms_overlays\":%.2f,\"screen_on_cpu\":%s,\"frames\":%d,\"load\":%.2f}\n",
+      "\"encode_cpu_ms_overlays\":%.2f,\"png_kib_plain\":%.1f,\"png_kib_overlays\":%.1f,"
+      "\"screen_on_cpu\":%s,\"frames\":%d,\"load\":%.2f}\n",
       build_us, commands, fpsPlain, fpsOverlays, ratio, pipelinePlain, pipelineOverlays,
-      pipelineRatio, renderMsPlain, renderMsWith, encodeMsPlain, encodeMsWith,
-      (*renderer)->lastScreenOverlaysOnCpu() ? "true" : "false", frames, load);
+      pipelineRatio, renderMsPlain, renderMsWith, encodeMsPlain, encodeMsWith, kibPlain, kibWith,
+      (*rendererWith)->lastScreenOverlaysOnCpu() ? "true" : "false", frames, load);
   return 0;
 }

@@ -1,6 +1,7 @@
 // Parse throughput of a 22-robot monitor stream on one core: bytes decoded into Frames,
-// beside a raw byte scan (counting parentheses) of the same bytes in the same run. Ends with
-// one line of JSON (DESIGN.md section 5). Run: scripts/bench parse
+// beside a raw byte scan (counting parentheses) of the same bytes in the same run; and the
+// agents' percept reader (percept_bench.cpp). Ends with one line of JSON per part (DESIGN.md
+// section 5). Run: scripts/bench parse
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -122,6 +123,17 @@ int main(int argc, char** argv) {
       "\"baseline_raw_scan_mb_per_s\":%.1f,\"ratio_to_raw_scan\":%.3f,\"target_mb_per_s\":400}\n",
       s.bytes, s.messages.size(), s.fullBytes, s.deltaBytes, frames, msgs, decode, raw,
       raw > 0 ? frames / raw : 0.0);
+  const double stream = reporter.itemsPerSecond["PerceptStream"];
+  const double general = reporter.itemsPerSecond["PerceptGeneral"];
+  std::printf(
+      "percepts (embedded server, 22 players): streaming %.0f messages/s, tree %.0f "
+      "messages/s, ratio %.2f\n",
+      stream, general, general > 0 ? stream / general : 0.0);
+  std::printf(
+      "{\"benchmark\":\"parse_percept\",\"stream_messages_per_s\":%.0f,"
+      "\"baseline\":\"tree reader (parsePerceptGeneral)\",\"tree_messages_per_s\":%.0f,"
+      "\"ratio\":%.2f}\n",
+      stream, general, general > 0 ? stream / general : 0.0);
   benchmark::Shutdown();
   return 0;
 }

@@ -6,4 +6,5 @@ scorpius_test(agent_team_tests
     action_selection_test.cpp
     attack_play_test.cpp
     match_test.cpp
+    trace_reuse_test.cpp
   DEPS agent sim)

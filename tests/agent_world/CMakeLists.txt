@@ -34,3 +34,8 @@ target_link_libraries(ball_prediction_figure PRIVATE agent_world_fixtures PNG::P
 scorpius_test(agent_world_trajectory_tests
   SOURCES ball_trajectory_test.cpp
   DEPS agent agent_world_fixtures)
+
+# canShootToPosition's power search against the former bisection, bit for bit.
+scorpius_test(agent_world_power_search_tests
+  SOURCES power_search_test.cpp
+  DEPS agent)

@@ -27,7 +27,9 @@ LiveOptions fastLive(int port) {
   LiveOptions live;
   live.endpoint = {"127.0.0.1", port};
   live.connectTimeout = std::chrono::milliseconds(500);
-  live.reconnectFor = std::chrono::milliseconds(1500);
+  // Long enough that a loaded machine (the sanitizer run beside another build) brings the
+  // fixture server's second session up inside it; the test ends after one such wait.
+  live.reconnectFor = std::chrono::milliseconds(3000);
   live.silenceTimeout = std::chrono::milliseconds(3000);
   return live;
 }

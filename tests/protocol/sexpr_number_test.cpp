@@ -109,3 +109,32 @@ TEST(SExprNumber, AppendsLikeOstreamDefaults) {
 
 }  // namespace
 }  // namespace scorpius::protocol
+
+namespace scorpius::protocol {
+namespace {
+
+// scanShortDouble (parseDouble's first path, the perceptor messages' "%.2f" numbers) must give
+// std::from_chars' correctly rounded value bit for bit, including -0.00, and refuse every form
+// it does not cover so that the general scan handles it.
+TEST(SExprNumber, ShortDecimalsMatchFromCharsBitForBit) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> value(-200.0, 200.0);
+  for (int i = 0; i < 200000; ++i) {
+    char buf[64];
+    const int decimals = i % 6;  // "%.0f" .. "%.5f"
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value(rng) * (i % 3 == 0 ? 1e-3 : 1.0));
+    double fast = 0.0, expected = 0.0;
+    ASSERT_TRUE(scanShortDouble(buf, fast)) << buf;
+    std::from_chars(buf, buf + std::strlen(buf), expected);
+    ASSERT_EQ(std::memcmp(&fast, &expected, sizeof fast), 0) << buf;
+  }
+  double v = 1.0;
+  ASSERT_TRUE(scanShortDouble("-0.00", v));
+  EXPECT_TRUE(std::signbit(v) && v == 0.0);
+  for (const char* other : {"", "-", ".", "1e5", "1.2.3", "nan", "12x", "1234567890123456"}) {
+    EXPECT_FALSE(scanShortDouble(other, v)) << other;
+  }
+}
+
+}  // namespace
+}  // namespace scorpius::protocol

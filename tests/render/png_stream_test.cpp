@@ -1,9 +1,12 @@
-// encodePng's own row path (None and Up, png_rows.h): the zlib stream must be the one libpng's
-// png_write_image makes with the same settings, byte for byte, and decode to the same pixels,
-// on real rendered frames (the Nao capture goldens) and on odd sizes.
+// encodePng's own row path (None and Up, png_rows.h, compressed by libdeflate): the scanlines
+// inside its zlib stream (inflated by zlib) must be the ones libpng's png_write_image filters
+// with the same filter, byte for byte, and the file must decode (libpng) to the same pixels, on
+// real rendered frames (the Nao capture goldens) and on odd sizes. A reused PngEncoder must
+// give the bytes of a fresh one, and the level must keep zlib's meaning.
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstring>
@@ -33,15 +36,31 @@ std::vector<std::uint8_t> zlibStream(const std::vector<std::uint8_t>& png) {
   return stream;
 }
 
-// The deflate data of the zlib stream, after its 2-byte header, which must be valid. The
-// header is left out of the comparison because for images under 16 KiB libpng declares a
-// smaller window in it (the deflate data are the same: the whole image fits either window).
-std::vector<std::uint8_t> idatStream(const std::vector<std::uint8_t>& png) {
+// The scanlines (filter byte + filtered row, each row) that the PNG's zlib stream holds,
+// inflated by zlib, which checks the stream's header, its Adler-32 and that it ends.
+std::vector<std::uint8_t> scanlines(const std::vector<std::uint8_t>& png) {
   std::vector<std::uint8_t> stream = zlibStream(png);
+  EXPECT_GE(stream.size(), 2U);
   if (stream.size() < 2) return {};
   EXPECT_EQ(stream[0] & 0x0F, 8);                    // CM = deflate
   EXPECT_EQ((stream[0] * 256 + stream[1]) % 31, 0);  // FCHECK
-  return {stream.begin() + 2, stream.end()};
+  std::vector<std::uint8_t> out(std::size_t{1} << 16);
+  z_stream z{};
+  EXPECT_EQ(inflateInit(&z), Z_OK);
+  z.next_in = stream.data();
+  z.avail_in = static_cast<uInt>(stream.size());
+  int result = Z_OK;
+  while (result == Z_OK) {
+    if (z.total_out == out.size()) out.resize(out.size() * 2);
+    z.next_out = out.data() + z.total_out;
+    z.avail_out = static_cast<uInt>(out.size() - z.total_out);
+    result = inflate(&z, Z_NO_FLUSH);
+  }
+  EXPECT_EQ(result, Z_STREAM_END);
+  EXPECT_EQ(z.avail_in, 0U);  // nothing after the stream's end
+  out.resize(z.total_out);
+  inflateEnd(&z);
+  return out;
 }
 
 void appendBytes(png_structp png, png_bytep data, png_size_t length) {
@@ -107,7 +126,7 @@ void expectSameRgb(const Image& decoded, const Image& source) {
   EXPECT_EQ(different, 0U);
 }
 
-TEST(PngStream, RealFramesGiveLibpngsStreamAndTheSamePixels) {
+TEST(PngStream, RealFramesHoldLibpngsScanlinesAndTheSamePixels) {
   const fs::path goldens = fs::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render";
   for (const char* name :
        {"nao_msg299_broadcast.png", "nao_msg120_top.png", "spheres_kickoff_goal-left.png"}) {
@@ -118,7 +137,7 @@ TEST(PngStream, RealFramesGiveLibpngsStreamAndTheSamePixels) {
          {std::pair{PngFilter::Up, PNG_FILTER_UP}, std::pair{PngFilter::None, PNG_FILTER_NONE}}) {
       auto png = encodePng(*frame, PngOptions{3, filter});
       ASSERT_TRUE(png.ok()) << png.error().message;
-      EXPECT_EQ(idatStream(*png), idatStream(referencePng(*frame, 3, libpngFilter)));
+      EXPECT_EQ(scanlines(*png), scanlines(referencePng(*frame, 3, libpngFilter)));
       ASSERT_TRUE(writeFileAtomically(tmpFile("frame.png"), *png, false).ok());
       auto decoded = decodePng(tmpFile("frame.png"));
       ASSERT_TRUE(decoded.ok()) << decoded.error().message;
@@ -136,15 +155,55 @@ TEST(PngStream, OddSizesMatchLibpngAndRoundTrip) {
     const Image image = pattern(w, h);
     for (const int level : {0, 3, 9}) {
       SCOPED_TRACE("level " + std::to_string(level));
+      auto none = encodePng(image, PngOptions{level, PngFilter::None});
+      ASSERT_TRUE(none.ok()) << none.error().message;
+      EXPECT_EQ(scanlines(*none), scanlines(referencePng(image, level, PNG_FILTER_NONE)));
       auto png = encodePng(image, PngOptions{level, PngFilter::Up});
       ASSERT_TRUE(png.ok()) << png.error().message;
-      EXPECT_EQ(idatStream(*png), idatStream(referencePng(image, level, PNG_FILTER_UP)));
+      EXPECT_EQ(scanlines(*png), scanlines(referencePng(image, level, PNG_FILTER_UP)));
       ASSERT_TRUE(writeFileAtomically(tmpFile("odd.png"), *png, false).ok());
       auto decoded = decodePng(tmpFile("odd.png"));
       ASSERT_TRUE(decoded.ok()) << decoded.error().message;
       expectSameRgb(*decoded, image);
     }
   }
+}
+
+// FrameSink's workers keep one encoder for a whole stream: after other sizes, filters and
+// levels it must still write exactly what a fresh encoder writes.
+TEST(PngStream, AReusedEncoderWritesWhatAFreshOneWrites) {
+  const fs::path goldens = fs::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render";
+  auto frame = decodePng(goldens / "nao_msg299_broadcast.png");
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  PngEncoder encoder;
+  for (const auto& [image, options] :
+       {std::pair{&*frame, PngOptions{}}, std::pair{&*frame, PngOptions{6, PngFilter::Up}},
+        std::pair{&*frame, PngOptions{}}}) {
+    const Image small = pattern(7, 9);
+    ASSERT_TRUE(encoder.encode(small, PngOptions{9, PngFilter::Up}).ok());
+    auto reused = encoder.encode(*image, options);
+    auto fresh = encodePng(*image, options);
+    ASSERT_TRUE(reused.ok() && fresh.ok());
+    EXPECT_EQ(*reused, *fresh);
+  }
+}
+
+// The level keeps zlib's meaning on a real frame: 0 stores (the stream is longer than the
+// scanlines it holds), 9 is no larger than the default 3, and 1-3 are one setting.
+TEST(PngStream, LevelsKeepZlibsMeaning) {
+  const fs::path goldens = fs::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render";
+  auto frame = decodePng(goldens / "nao_msg299_broadcast.png");
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const std::size_t rawBytes = static_cast<std::size_t>(frame->width * 3 + 1) * frame->height;
+  auto stored = encodePng(*frame, PngOptions{0, PngFilter::None});
+  auto fast = encodePng(*frame, PngOptions{1, PngFilter::None});
+  auto fallback = encodePng(*frame, PngOptions{3, PngFilter::None});
+  auto best = encodePng(*frame, PngOptions{9, PngFilter::None});
+  ASSERT_TRUE(stored.ok() && fast.ok() && fallback.ok() && best.ok());
+  EXPECT_GT(zlibStream(*stored).size(), rawBytes);
+  EXPECT_EQ(*fast, *fallback);
+  EXPECT_LE(best->size(), fallback->size());
+  EXPECT_LT(fallback->size(), rawBytes / 4);  // a rendered frame is mostly flat colour
 }
 
 }  // namespace

@@ -83,10 +83,16 @@ TEST_F(RendererScene, SameFrameGivesIdenticalBytes) {
 TEST_F(RendererScene, SavedBackgroundGivesTheDrawnFrameAndFollowsCameraAndField) {
   const auto renderThrice = [&](const Frame& f) {
     std::vector<std::vector<std::uint8_t>> images;
-    for (int i = 0; i < 3; ++i) images.push_back(renderer->render(f, overlaySampler())->rgba);
+    for (int i = 0; i < 3; ++i) images.push_back(renderer->render(f, DrawList{})->rgba);
     EXPECT_EQ(images[0], images[1]);  // drawn, drawn and saved
     EXPECT_EQ(images[0], images[2]);  // copied from the saved background
-    return images[0];
+    // With overlays the second frame also bakes the unchanged ground overlays into the saved
+    // background (ground_overlays_test.cpp compares that with the first); the third copies it.
+    std::vector<std::vector<std::uint8_t>> withOverlays;
+    for (int i = 0; i < 3; ++i) withOverlays.push_back(renderer->render(f, overlaySampler())->rgba);
+    EXPECT_EQ(withOverlays[1], withOverlays[2]);
+    EXPECT_NE(withOverlays[2], images[0]);
+    return withOverlays[2];
   };
   const auto topDown = renderThrice(frame);
   Frame smallField = frame;

@@ -13,4 +13,5 @@ scorpius_test(sim_tests
     flood_test.cpp
     referee_restart_test.cpp
     ball_model_calibration_test.cpp
+    percept_stream_test.cpp
   DEPS sim protocol)
