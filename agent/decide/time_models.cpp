@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace scorpius::agent {
 namespace {
@@ -52,22 +53,36 @@ double travelDistance(double t_s, const BodyParams& body) {
   return body.maxSpeed_mps * (t_s - tau * (1.0 - std::exp(-t_s / tau)));
 }
 
-double playerTimeTo(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
-                    const Eigen::Vector2d& to, double reach_m, const BodyParams& body) {
+namespace {
+
+// What a player still has to run to come within reach of `to`, and its speed along that line
+// already; nullopt when it is in reach. Shared by the exact time and its lower bound.
+struct RunLeft {
+  double distance_m;
+  double alongSpeed_mps;
+};
+
+std::optional<RunLeft> runLeft(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                               const Eigen::Vector2d& to, double reach_m) {
   const Eigen::Vector2d d = to - from;
   const double dist = d.norm();
-  if (dist <= reach_m) return 0.0;
+  if (dist <= reach_m) return std::nullopt;
   const double along = dist > 1e-9 ? vel.dot(d) / dist : 0.0;
-  return travelTime(dist - reach_m, body, along);
+  return RunLeft{dist - reach_m, along};
+}
+
+}  // namespace
+
+double playerTimeTo(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                    const Eigen::Vector2d& to, double reach_m, const BodyParams& body) {
+  const auto run = runLeft(from, vel, to, reach_m);
+  return run ? travelTime(run->distance_m, body, run->alongSpeed_mps) : 0.0;
 }
 
 double playerTimeLowerBound(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
                             const Eigen::Vector2d& to, double reach_m, const BodyParams& body) {
-  const Eigen::Vector2d d = to - from;
-  const double dist = d.norm();
-  if (dist <= reach_m) return 0.0;
-  const double along = dist > 1e-9 ? vel.dot(d) / dist : 0.0;
-  return travelTimeLowerBound(dist - reach_m, body, along);
+  const auto run = runLeft(from, vel, to, reach_m);
+  return run ? travelTimeLowerBound(run->distance_m, body, run->alongSpeed_mps) : 0.0;
 }
 
 BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad, double elevation_rad,

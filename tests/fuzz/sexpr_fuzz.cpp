@@ -1,6 +1,7 @@
 // S-expression reader: the tree parser and the pull tokenizer must agree on every input, and
 // the tokenizer's fast float path must give exactly the value the general parser gives.
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "fuzz_check.h"
 #include "protocol/sexpr.h"
+#include "protocol/sexpr_number.h"
 #include "protocol/sexpr_reader.h"
 
 namespace {
@@ -18,6 +20,18 @@ using Token = SExprReader::Token;
 
 bool sameFloat(float a, float b) {
   return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// The short-number path of parseDouble (perceptor "%.2f" numbers) against the standard
+// library's correctly rounded reading of the same atom, bit for bit.
+void checkShortDouble(std::string_view atom) {
+  double fast = 0;
+  if (!scorpius::protocol::scanShortDouble(atom, fast)) return;
+  double general = 0;
+  const auto r = std::from_chars(atom.data(), atom.data() + atom.size(), general);
+  check(r.ec == std::errc{} && r.ptr == atom.data() + atom.size(),
+        "scanShortDouble accepted an atom from_chars refuses");
+  check(std::memcmp(&fast, &general, sizeof fast) == 0, "scanShortDouble rounds differently");
 }
 
 // Walks the text twice, once through nextFloat and once through next + parseFloat.
@@ -36,6 +50,7 @@ bool walkTokens(std::string_view text, std::size_t maxDepth) {
       const auto v = scorpius::protocol::parseFloat(slow.atom());
       check(numeric == v.has_value(), "the fast float path disagrees on what is a number");
       if (numeric) check(sameFloat(value, *v), "the fast float path rounds differently");
+      checkShortDouble(slow.atom());
     }
     if (a == Token::Error) {
       scorpius::fuzz::checkOneLine(fast.error("fuzz").message);
