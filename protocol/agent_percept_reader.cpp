@@ -106,6 +106,14 @@ class PerceptReader {
       fail(e, "(hear ...): expected (hear [team] time self|direction message)");
       return h;
     }
+    // Every argument is an atom: a list where the team or the message stands would be read
+    // as an empty string and written back as a different form (fuzz_percept, session 5).
+    for (std::size_t k = 1; k < e.size(); ++k) {
+      if (!e.child(k).isAtom()) {
+        fail(e.child(k), "(hear ...): argument " + std::to_string(k) + " is not an atom");
+        return h;
+      }
+    }
     h.gameTime_s = number(e, i++);
     if (e.child(i).atom() == "self") {
       h.self = true;

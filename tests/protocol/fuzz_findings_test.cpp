@@ -91,5 +91,27 @@ TEST(FuzzFindings, PerceptIntegersOutOfRangeAreErrors) {
   EXPECT_EQ(ok->agentState->tilt_deg, -3);
 }
 
+// fuzz_percept, session 5: a list in a hear message's place, (hear team 12.50 8 (now 7.80)),
+// was read as an empty message and written back as (hear team 12.50 8.00 ), which does not
+// parse; the same for a list in the team's place. Now both are a one-line error there.
+TEST(FuzzFindings, AHearMessageOrTeamThatIsAListIsAnError) {
+  const std::string head = "(time (now 7.80))";
+  const std::string listMessage = head + "(hear Blue 12.50 8 (now 7.80))";
+  auto message = parsePercept(listMessage, "agent 2");
+  ASSERT_FALSE(message);
+  EXPECT_EQ(message.error().message, "agent 2: byte " +
+                                         std::to_string(listMessage.rfind("(now 7.80)")) +
+                                         ": (hear ...): argument 4 is not an atom");
+  auto team = parsePercept(head + "(hear (x) 12.50 8 hello)", "agent 2");
+  ASSERT_FALSE(team);
+  EXPECT_NE(team.error().message.find("argument 1 is not an atom"), std::string::npos)
+      << team.error().message;
+  auto fine = parsePercept(head + "(hear Blue 12.50 8 hello)", "agent 2");
+  ASSERT_TRUE(fine) << fine.error().message;
+  ASSERT_EQ(fine->heard.size(), 1U);
+  EXPECT_EQ(fine->heard[0].message, "hello");
+  EXPECT_EQ(fine->heard[0].team, "Blue");
+}
+
 }  // namespace
 }  // namespace scorpius::protocol
