@@ -63,7 +63,12 @@ void appendGameState(std::string& out, const GameStatePercept& gs) {
   if (gs.unum) {
     out += "(unum ";
     appendInt(out, *gs.unum);
-    out += ") (team ";
+    out += ") ";
+  }
+  // The reader takes a (unum n) without (team ...) and leaves the side Unknown, which has no
+  // wire name: write the team only when it is known, so the text parses again.
+  if (gs.team != Side::Unknown) {
+    out += "(team ";
     out += sideName(gs.team);
     out += ") ";
   }

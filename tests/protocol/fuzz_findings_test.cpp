@@ -113,5 +113,25 @@ TEST(FuzzFindings, AHearMessageOrTeamThatIsAListIsAnError) {
   EXPECT_EQ(fine->heard[0].team, "Blue");
 }
 
+// fuzz_percept, session 5: a (GS (unum 0) ...) without (team ...) parsed with the side
+// Unknown, and the writer wrote "(team unknown)", which the reader refuses. The writer now
+// leaves out a team it does not know, so the percept round-trips.
+TEST(FuzzFindings, AGameStateWithoutATeamIsWrittenWithoutOne) {
+  const std::string text = "(time (now 8.28))(GS (unum 0) (sl 0) (sr 0) (t 1.76) (pm PlayOn))";
+  auto parsed = parsePercept(text);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  ASSERT_TRUE(parsed->gameState);
+  EXPECT_EQ(parsed->gameState->team, Side::Unknown);
+  const std::string written = writePercept(*parsed);
+  EXPECT_EQ(written.find("(team"), std::string::npos) << written;
+  auto again = parsePercept(written);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(writePercept(*again), written);
+  const std::string real = firstSpherePercept();  // its first GS names the team: kept
+  auto withTeam = parsePercept(real);
+  ASSERT_TRUE(withTeam) << withTeam.error().message;
+  EXPECT_EQ(writePercept(*withTeam), real);
+}
+
 }  // namespace
 }  // namespace scorpius::protocol
