@@ -18,16 +18,26 @@ EmbeddedMatch::EmbeddedMatch(const MatchConfig& config)
     : config_(config), server_(std::make_unique<sim::MatchServer>(config.params, config.seed)) {}
 
 Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& config) {
+  agent::TeamEngineCache engines;  // both teams share one load when they play from one folder
+  return create(config, engines);
+}
+
+Result<std::unique_ptr<EmbeddedMatch>> EmbeddedMatch::create(const MatchConfig& config,
+                                                             agent::TeamEngineCache& engines) {
   if (config.seconds <= 0.0) return Error{"--seconds must be positive"};
   std::unique_ptr<EmbeddedMatch> m(new EmbeddedMatch(config));
   agent::TeamConfig left = config.left;
   agent::TeamConfig right = config.right;
   left.hint = Side::Left;  // the first team to init gets the left side, as on the real server
   right.hint = Side::Right;
-  auto l = agent::Team::create(left, connectPlayers(*m->server_));
+  auto leftEngines = engines.forDir(left.assetDir);
+  if (!leftEngines) return Error{"left team: " + leftEngines.error().message};
+  auto l = agent::Team::create(left, connectPlayers(*m->server_), *leftEngines.value());
   if (!l) return Error{"left team: " + l.error().message};
   m->left_ = std::move(l).value();
-  auto r = agent::Team::create(right, connectPlayers(*m->server_));
+  auto rightEngines = engines.forDir(right.assetDir);
+  if (!rightEngines) return Error{"right team: " + rightEngines.error().message};
+  auto r = agent::Team::create(right, connectPlayers(*m->server_), *rightEngines.value());
   if (!r) return Error{"right team: " + r.error().message};
   m->right_ = std::move(r).value();
   m->stats_.team(Side::Left).name = left.name;
@@ -71,7 +81,7 @@ bool EmbeddedMatch::finished() const {
 Status EmbeddedMatch::step() {
   if (Status s = left_->step(); !s) return s;
   if (Status s = right_->step(); !s) return s;
-  const sim::StepEvents events = server_->runCycle();
+  const sim::StepEvents& events = server_->runCycle();
   stats_.record(state(), events, left_->traces(), right_->traces());
   if (Status s = recordTraces(); !s) return s;
   if (roboviz_) {

@@ -37,6 +37,11 @@ struct MatchConfig {
 class EmbeddedMatch {
  public:
   static Result<std::unique_ptr<EmbeddedMatch>> create(const MatchConfig& config);
+  // The same with the teams' fuzzy engines taken from the caller's cache (loaded there on
+  // first use), so a caller playing many matches samples the surfaces once per process.
+  // Both forms play the same match.
+  static Result<std::unique_ptr<EmbeddedMatch>> create(const MatchConfig& config,
+                                                       agent::TeamEngineCache& engines);
   // One cycle: both teams decide, the server steps, stats and log record it.
   Status step();
   [[nodiscard]] bool finished() const;

@@ -83,11 +83,14 @@ Result<MatchRecord> play(EmbeddedMatch& m, std::uint64_t seed,
   return r;
 }
 
+// `engines` holds the teams' fuzzy engines across the tournament's matches: their surfaces
+// are sampled once per process instead of twice per match (the same samples, the same play).
 Result<MatchRecord> playSeed(const TournamentPlan& plan, std::uint64_t seed,
+                             agent::TeamEngineCache& engines,
                              const std::function<void(double)>& onSecond) {
   auto config = configFor(plan, seed);
   if (!config) return config.error();
-  auto match = EmbeddedMatch::create(*config);
+  auto match = EmbeddedMatch::create(*config, engines);
   if (!match) return Error{"seed " + std::to_string(seed) + ": " + match.error().message};
   return play(**match, seed, onSecond);
 }
@@ -95,7 +98,8 @@ Result<MatchRecord> playSeed(const TournamentPlan& plan, std::uint64_t seed,
 }  // namespace
 
 Result<MatchRecord> playTournamentMatch(const TournamentPlan& plan, std::uint64_t seed) {
-  return playSeed(plan, seed, [](double) {});
+  agent::TeamEngineCache engines;
+  return playSeed(plan, seed, engines, [](double) {});
 }
 
 Result<TournamentResults> playTournament(const TournamentPlan& plan,
@@ -112,8 +116,10 @@ Result<TournamentResults> playTournament(const TournamentPlan& plan,
     for (double p : played) sum += p;
     if (progress) progress(sum, finished, total_s);
   };
+  agent::TeamEngineCache engines;
   for (std::size_t i = 0; i < n; ++i) {
-    records[i].emplace(playSeed(plan, plan.seeds[i], [&](double s) { report(i, s, false); }));
+    records[i].emplace(
+        playSeed(plan, plan.seeds[i], engines, [&](double s) { report(i, s, false); }));
     report(i, plan.setup.seconds, true);
   }
   TournamentResults results;

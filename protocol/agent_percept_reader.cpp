@@ -267,8 +267,9 @@ class PerceptStream {
     return true;
   }
   bool number(double& v) {
-    std::string_view a;
-    return atom(a) && number(a, v);
+    bool isShort = false;
+    if (r_.nextShortDouble(v, isShort) != Token::Atom) return false;
+    return isShort || number(r_.atom(), v);
   }
   bool whole(int& v, bool roundIt) {
     double d = 0;
@@ -385,6 +386,10 @@ class PerceptStream {
   }
 
   bool visionBody(Vision& v) {
+    // One allocation per list for a full field's (See ...): 8 flags and posts, 21 others
+    // (growing from empty took 4 and 6).
+    v.landmarks.reserve(8);
+    v.players.reserve(21);
     for (Token t = r_.next(); t != Token::Close; t = r_.next()) {
       std::string_view name;
       if (t != Token::Open || !atom(name)) return false;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string_view>
 
 #include "protocol/agent_perceptors.h"
 
@@ -14,31 +15,37 @@ namespace {
 
 // printf("%.2f") without printf: perceptor text is the embedded server's hottest path. Values
 // near a rounding tie, huge or non-finite go to snprintf, so the output is always identical.
-void appendFixed(std::string& out, double v) {
+// Writes at `at` (room for kFixedMax bytes) and returns the end: the callers gather a whole
+// (pol d h v) in one buffer, so the string grows once per polar instead of once per byte.
+constexpr std::size_t kFixedMax = 320;  // "%.2f" of the largest double is 313 characters
+char* writeFixed(char* at, double v) {
   const double scaled = v * 100.0;
   const double rounded = std::nearbyint(scaled);
   if (!std::isfinite(v) || std::abs(scaled) > 1e15 ||
       std::abs(std::abs(scaled - rounded) - 0.5) < 1e-6) {
-    // "%.2f" of the largest double is 313 characters ("-", 309 digits, ".00").
-    char buf[320];
-    const int n = std::snprintf(buf, sizeof buf, "%.2f", v);
-    out.append(buf, std::min(static_cast<std::size_t>(n), sizeof buf - 1));
-    return;
+    const int n = std::snprintf(at, kFixedMax, "%.2f", v);
+    return at + std::min(static_cast<std::size_t>(n), kFixedMax - 1);
   }
-  if (std::signbit(v)) out += '-';
-  auto cents = static_cast<std::uint64_t>(std::abs(rounded));
+  if (std::signbit(v)) *at++ = '-';
+  const auto cents = static_cast<std::uint64_t>(std::abs(rounded));
   char digits[24];
   int n = 0;
-  const std::uint64_t whole = cents / 100, frac = cents % 100;
-  std::uint64_t w = whole;
+  std::uint64_t w = cents / 100;
+  const std::uint64_t frac = cents % 100;
   do {
     digits[n++] = static_cast<char>('0' + w % 10);
     w /= 10;
   } while (w > 0);
-  while (n > 0) out += digits[--n];
-  out += '.';
-  out += static_cast<char>('0' + frac / 10);
-  out += static_cast<char>('0' + frac % 10);
+  while (n > 0) *at++ = digits[--n];
+  *at++ = '.';
+  *at++ = static_cast<char>('0' + frac / 10);
+  *at++ = static_cast<char>('0' + frac % 10);
+  return at;
+}
+
+void appendFixed(std::string& out, double v) {
+  char buf[kFixedMax];
+  out.append(buf, writeFixed(buf, v));
 }
 
 // Integers as std::to_string writes them, without a temporary string.
@@ -49,13 +56,16 @@ void appendInt(std::string& out, int v) {
 }
 
 void appendPolar(std::string& out, const Polar& p) {
-  out += "(pol ";
-  appendFixed(out, p.dist_m);
-  out += ' ';
-  appendFixed(out, p.horizontal_deg);
-  out += ' ';
-  appendFixed(out, p.vertical_deg);
-  out += ')';
+  char buf[3 * kFixedMax + 8];
+  char* at = buf;
+  for (char c : std::string_view("(pol ")) *at++ = c;
+  at = writeFixed(at, p.dist_m);
+  *at++ = ' ';
+  at = writeFixed(at, p.horizontal_deg);
+  *at++ = ' ';
+  at = writeFixed(at, p.vertical_deg);
+  *at++ = ')';
+  out.append(buf, at);
 }
 
 void appendGameState(std::string& out, const GameStatePercept& gs) {

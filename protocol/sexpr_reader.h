@@ -109,6 +109,26 @@ class SExprReader {
     return t;
   }
 
+  // next(), and when the token is an atom of scanShortDouble's form ([-]digits[.digits], at most
+  // 15 digits: the "%.2f" numbers of perceptor messages), its value in `value` with `isShort`
+  // true: the digits are converted while the atom is scanned, so its bytes are read once. Any
+  // other token (another atom form too) comes from next() with `isShort` false; the value is
+  // the one scanShortDouble gives for the atom.
+  Token nextShortDouble(double& value, bool& isShort) {
+    isShort = false;
+    if (!failed_) {
+      const char* s = text_.data();
+      const std::size_t n = text_.size();
+      std::size_t p = pos_;
+      while (p < n && classify(s[p]) == ByteClass::Space) ++p;
+      if (scanShortDoubleAt(s, n, p, value)) {
+        isShort = true;
+        return Token::Atom;
+      }
+    }
+    return next();
+  }
+
   // Skips tokens until depth() == depth (e.g. the rest of a list just opened: pass the depth
   // before its '('). Returns false on a syntax error.
   bool skipToDepth(std::size_t depth);
@@ -133,6 +153,40 @@ class SExprReader {
         classify(s[p]) != ByteClass::Close) {
       return false;  // more atom follows: not a plain number
     }
+    tokenOffset_ = start;
+    atom_ = std::string_view(s + start, p - start);
+    pos_ = p;
+    return true;
+  }
+
+  // scanShortDouble on the atom that starts at s[p], when it has that form and ends at a
+  // delimiter; on success the atom is the current token.
+  bool scanShortDoubleAt(const char* s, std::size_t n, std::size_t p, double& value) {
+    static constexpr double kPow10[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                          1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    const std::size_t start = p;
+    const bool negative = p < n && s[p] == '-';
+    p += negative ? 1 : 0;
+    std::uint64_t m = 0;
+    int digits = 0;
+    int fraction = -1;  // digits after the '.', -1 before it
+    for (; p < n; ++p) {
+      const char c = s[p];
+      if (c >= '0' && c <= '9') {
+        if (++digits > 15) return false;
+        m = m * 10 + static_cast<std::uint64_t>(c - '0');
+        fraction += fraction >= 0 ? 1 : 0;
+      } else if (c == '.' && fraction < 0) {
+        fraction = 0;
+      } else if (classify(c) == ByteClass::Atom) {
+        return false;  // more atom follows: not this form
+      } else {
+        break;  // the atom ends here, as in next() (a bad byte is next()'s error after it)
+      }
+    }
+    if (digits == 0) return false;
+    const double v = static_cast<double>(m) / kPow10[fraction < 0 ? 0 : fraction];
+    value = negative ? -v : v;
     tokenOffset_ = start;
     atom_ = std::string_view(s + start, p - start);
     pos_ = p;

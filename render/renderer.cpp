@@ -16,6 +16,7 @@
 #include "render/scene_instances.h"
 #include "render/scene_labels.h"
 #include "render/screen_compositor.h"
+#include "render/screen_tiles.h"
 #include "render/vertex_batch.h"
 
 namespace scorpius::render {
@@ -101,6 +102,7 @@ struct Renderer::Gpu {
   VertexBatch grass, markings, nets, overlays, labels, ground;
   VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream, groundStream;
   std::vector<MeshInstance> instances;
+  ScreenTileCache screenTiles;  // the CPU screen overlays of the last frame, tile by tile
 
   void rebuildField(const FieldGeometry& field);
   BackgroundPlan planBackground(const Eigen::Matrix4f& vp, const GroundPrefix& prefix) const;
@@ -274,7 +276,11 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.labels.clear();
   tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts, g.overlays);
   tessellateOverlays(labels, camera, viewport, *g.fonts, g.labels);
-  g.overlayStream.upload(g.overlays);
+  // Decided before the upload: the CPU compositor's screen vertices need not go to GL.
+  const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
+                         canCompositeScreenRanges(g.overlays, *g.fonts);
+  lastScreenOnCpu_ = cpuScreen;
+  g.overlayStream.upload(g.overlays, !cpuScreen);
   g.labelStream.upload(g.labels);
 
   g.framebuffer.bindForDrawing();
@@ -293,13 +299,11 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.overlayStream.draw(g.overlays, Space::World, g.unlit, vp);
   glDisable(GL_DEPTH_TEST);
   g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
-  const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
-                         canCompositeScreenRanges(g.overlays, *g.fonts);
-  lastScreenOnCpu_ = cpuScreen;
   if (!cpuScreen) g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
   glDepthMask(GL_TRUE);
   if (cpuScreen) {
-    ScreenCompositor compositor(g.overlays, *g.fonts);
+    g.screenTiles.beginFrame(options_.width, options_.height);
+    ScreenCompositor compositor(g.overlays, *g.fonts, &g.screenTiles);
     g.framebuffer.readInto(
         out, [&](Image& image, int begin, int end) { compositor.drawRows(image, begin, end); });
   } else {

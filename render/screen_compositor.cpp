@@ -11,6 +11,13 @@
 namespace scorpius::render {
 namespace {
 
+using blend::mul255;
+using blend::sameColour;
+using blend::Source8;
+using blend::sourceOf;
+using blend::Tables;
+using blend::toUnorm8;
+
 // llvmpipe's rasteriser works on vertices snapped to 1/256 px (FIXED_ORDER 8).
 constexpr std::int64_t kSubpixel = 256;
 constexpr std::int64_t kHalfPixel = kSubpixel / 2;
@@ -24,41 +31,21 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
   return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0);
 }
 
-// Float colour to unorm8 as llvmpipe converts it: x * 255/256 added to 2^15, whose float ulp
-// is 1/256, so the addition rounds (to nearest, ties to even: 0.3 gives 76, not 77).
-unsigned toUnorm8(float v) {
-  const float scaled = std::clamp(v, 0.0f, 1.0f) * (255.0f / 256.0f);
-  const float rounded = scaled + 32768.0f;
-  return static_cast<unsigned>((rounded - 32768.0f) * 256.0f);
-}
-
-// a * b / 255 as llvmpipe's 8-bit blend multiplies (lp_build_mul_norm): t + t / 256, plus a
-// half, over 256; rounds to nearest except for a few ties.
-unsigned mul255(unsigned a, unsigned b) {
-  const unsigned t = a * b;
-  return (t + (t >> 8U) + 128U) >> 8U;
-}
-
-struct Source8 {
-  unsigned r = 0, g = 0, b = 0;
-};
-
 // glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ONE, ONE_MINUS_SRC_ALPHA) on one pixel.
-void blend(std::uint8_t* p, const Source8& s, unsigned a) {
+void blendPixel(std::uint8_t* p, const Source8& s, unsigned a) {
   if (a == 0) return;  // src * 0 + dst * 1 = dst
+  if (a == 255) {      // src * 1 + dst * 0 (screen_blend.h: mul255's identities), the bulk of text
+    p[0] = static_cast<std::uint8_t>(s.r);
+    p[1] = static_cast<std::uint8_t>(s.g);
+    p[2] = static_cast<std::uint8_t>(s.b);
+    p[3] = 255;
+    return;
+  }
   const unsigned keep = 255U - a;
   p[0] = static_cast<std::uint8_t>(std::min(255U, mul255(s.r, a) + mul255(p[0], keep)));
   p[1] = static_cast<std::uint8_t>(std::min(255U, mul255(s.g, a) + mul255(p[1], keep)));
   p[2] = static_cast<std::uint8_t>(std::min(255U, mul255(s.b, a) + mul255(p[2], keep)));
   p[3] = static_cast<std::uint8_t>(std::min(255U, a + mul255(p[3], keep)));
-}
-
-Source8 sourceOf(const UnlitVertex& v) {
-  return {toUnorm8(v.r), toUnorm8(v.g), toUnorm8(v.b)};
-}
-
-bool sameColour(const UnlitVertex& a, const UnlitVertex& b) {
-  return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a;
 }
 
 bool samePoint(const UnlitVertex& a, const UnlitVertex& b) {
@@ -99,47 +86,45 @@ bool outsideRows(float minY, float maxY, Rows rows) {
 
 }  // namespace
 
-// Per-colour look-up tables, built once per colour and frame (a few dozen colours): the blend
-// of a constant colour as one result per destination value and channel, so a pixel is four
-// look-ups instead of eight multiplications; and a glyph colour's alpha per coverage texel.
-struct ScreenCompositor::Tables {
-  using Fill = std::array<std::array<std::uint8_t, 256>, 4>;
-  using Alpha = std::array<std::uint8_t, 256>;
-  std::vector<std::pair<UnlitVertex, Fill>> fills;
-  std::vector<std::pair<float, Alpha>> alphas;
+namespace blend {
 
-  const Fill& fill(const UnlitVertex& v) {
-    for (const auto& [key, table] : fills) {
-      if (sameColour(key, v)) return table;
-    }
-    const Source8 s = sourceOf(v);
-    const unsigned a = toUnorm8(v.a), keep = 255U - a;
-    const unsigned src[4] = {mul255(s.r, a), mul255(s.g, a), mul255(s.b, a), a};
-    Fill table{};
-    for (unsigned d = 0; d < 256; ++d) {
-      for (std::size_t c = 0; c < 4; ++c)
-        table[c][d] = static_cast<std::uint8_t>(std::min(255U, src[c] + mul255(d, keep)));
-    }
-    fills.emplace_back(v, table);
-    return fills.back().second;
+const Tables::Fill& Tables::fill(const UnlitVertex& v) {
+  for (const auto& [key, table] : fills) {
+    if (sameColour(key, v)) return table;
   }
-  const Alpha& glyphAlpha(float alpha) {
-    for (const auto& [key, table] : alphas) {
-      if (key == alpha) return table;
-    }
-    // The textured program's alpha: v_colour.a * texel, in float, then stored as unorm8.
-    Alpha table{};
-    for (unsigned t = 0; t < 256; ++t)
-      table[t] =
-          static_cast<std::uint8_t>(toUnorm8(alpha * (static_cast<float>(t) * (1.0f / 255.0f))));
-    alphas.emplace_back(alpha, table);
-    return alphas.back().second;
+  const Source8 s = sourceOf(v);
+  const unsigned a = toUnorm8(v.a), keep = 255U - a;
+  const unsigned src[4] = {mul255(s.r, a), mul255(s.g, a), mul255(s.b, a), a};
+  Fill table{};
+  for (unsigned d = 0; d < 256; ++d) {
+    for (std::size_t c = 0; c < 4; ++c)
+      table[c][d] = static_cast<std::uint8_t>(std::min(255U, src[c] + mul255(d, keep)));
   }
-};
+  fills.emplace_back(v, table);
+  return fills.back().second;
+}
+
+const Tables::Alpha& Tables::glyphAlpha(float alpha) {
+  for (const auto& [key, table] : alphas) {
+    if (key == alpha) return table;
+  }
+  // The textured program's alpha: v_colour.a * texel, in float, then stored as unorm8.
+  Alpha table{};
+  for (unsigned t = 0; t < 256; ++t)
+    table[t] =
+        static_cast<std::uint8_t>(toUnorm8(alpha * (static_cast<float>(t) * (1.0f / 255.0f))));
+  alphas.emplace_back(alpha, table);
+  return alphas.back().second;
+}
+
+void Tables::trim() {
+  if (fills.size() > kMaxEntries) fills.clear();
+  if (alphas.size() > kMaxEntries) alphas.clear();
+}
+
+}  // namespace blend
 
 namespace {
-
-using Tables = ScreenCompositor::Tables;
 
 void drawGlyphQuad(const UnlitVertex* q, const FontAtlas::Coverage& atlas, Tables& tables,
                    Rows rows, Image& image) {
@@ -165,7 +150,7 @@ void drawGlyphQuad(const UnlitVertex* q, const FontAtlas::Coverage& atlas, Table
     std::int64_t tx = tx0 + floorDiv(px0 * kSubpixel + kHalfPixel - fx0, kSubpixel);
     for (std::int64_t px = px0; px < px1; ++px, ++tx) {
       if (tx < 0 || tx >= atlas.width) continue;
-      blend(out + px * 4, s, alphaOf[row[tx]]);
+      blendPixel(out + px * 4, s, alphaOf[row[tx]]);
     }
   }
 }
@@ -287,10 +272,21 @@ bool bucketsOf(float minY, float maxY, int& first, int& last) {
   return true;
 }
 
+// Columns [x0, x1) a primitive spanning [minX, maxX] may touch; every column for NaNs.
+std::pair<int, int> columnsOf(float minX, float maxX) {
+  constexpr int kMaxColumns = 16384;  // the largest image (kMaxImageSize_px)
+  constexpr auto kMax = static_cast<float>(kMaxColumns);
+  if (!(minX <= maxX)) return {0, kMaxColumns};
+  const float lo = std::clamp(std::floor(minX) - 1.0f, 0.0f, kMax);
+  const float hi = std::clamp(std::ceil(maxX) + 2.0f, 0.0f, kMax);
+  return {static_cast<int>(lo), static_cast<int>(hi)};
+}
+
 }  // namespace
 
-ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts)
-    : tables_(std::make_unique<Tables>()) {
+ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
+                                   ScreenTileCache* cache)
+    : tables_(cache != nullptr ? &cache->tables() : &ownTables_), cache_(cache) {
   const auto& vertices = batch.vertices(Space::Screen);
   for (const DrawRange& range : batch.ranges()) {
     if (range.space != Space::Screen || range.count == 0) continue;
@@ -307,12 +303,31 @@ ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fo
       if (buckets_.size() <= static_cast<std::size_t>(last)) buckets_.resize(last + 1);
       const auto index = static_cast<std::uint32_t>(primitives_.size());
       for (int b = first; b <= last; ++b) buckets_[b].push_back(index);
-      primitives_.push_back({p, atlas});
+      const auto [x0, x1] = atlas != nullptr ? columnsOf(p[0].x, p[2].x)
+                                             : columnsOf(std::min({p[0].x, p[1].x, p[2].x}),
+                                                         std::max({p[0].x, p[1].x, p[2].x}));
+      primitives_.push_back({p, atlas, x0, x1});
     }
   }
 }
 
 ScreenCompositor::~ScreenCompositor() = default;
+
+void ScreenCompositor::appendKey(const Primitive& p, ScreenTileCache::Key& key) {
+  const auto append = [&key](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const std::uint8_t*>(data);
+    key.insert(key.end(), b, b + bytes);
+  };
+  append(&p.atlas, sizeof p.atlas);
+  // What the drawing reads: a glyph quad is its first and third vertices (isGlyphQuad), a
+  // triangle its three.
+  if (p.atlas != nullptr) {
+    append(&p.v[0], sizeof(UnlitVertex));
+    append(&p.v[2], sizeof(UnlitVertex));
+  } else {
+    append(p.v, 3 * sizeof(UnlitVertex));
+  }
+}
 
 void ScreenCompositor::drawPrimitive(const Primitive& p, Image& image, int rowBegin, int rowEnd) {
   const Rows rows{rowBegin, rowEnd};
@@ -323,12 +338,65 @@ void ScreenCompositor::drawPrimitive(const Primitive& p, Image& image, int rowBe
   }
 }
 
+void ScreenCompositor::drawBandCached(Image& image, int bucket, int rowBegin, int rowEnd) {
+  const std::vector<std::uint32_t>& list = buckets_[bucket];
+  ScreenTileCache::Scratch& scratch = cache_->scratch();
+  auto& byColumn = scratch.byColumn;
+  auto& clusters = scratch.clusters;
+  auto& members = scratch.members;
+  auto& key = scratch.key;
+  // Clusters: runs of primitives whose columns overlap, so no pixel is in two of them and
+  // each tile keeps its primitives' drawing order.
+  byColumn.assign(list.begin(), list.end());
+  std::sort(byColumn.begin(), byColumn.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return primitives_[a].x0 < primitives_[b].x0;
+  });
+  clusters.clear();
+  for (const std::uint32_t i : byColumn) {
+    const int x0 = std::min(primitives_[i].x0, image.width);
+    const int x1 = std::min(primitives_[i].x1, image.width);
+    if (x0 >= x1) continue;  // wholly right of the image
+    if (clusters.empty() || x0 >= clusters.back().second) {
+      clusters.emplace_back(x0, x1);
+    } else {
+      clusters.back().second = std::max(clusters.back().second, x1);
+    }
+  }
+  if (members.size() < clusters.size()) members.resize(clusters.size());
+  for (std::size_t c = 0; c < clusters.size(); ++c) members[c].clear();
+  for (const std::uint32_t i : list) {  // ascending: drawing order
+    const int x0 = primitives_[i].x0;
+    if (x0 >= std::min(primitives_[i].x1, image.width)) continue;  // as in the clusters
+    const auto at =
+        std::upper_bound(clusters.begin(), clusters.end(), x0,
+                         [](int x, const std::pair<int, int>& c) { return x < c.first; });
+    members[static_cast<std::size_t>(at - clusters.begin()) - 1].push_back(i);
+  }
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    ScreenTileCache::Use use = ScreenTileCache::Use::Draw;
+    if (!cache_->skipping(bucket, c)) {
+      key.clear();
+      for (const std::uint32_t i : members[c]) appendKey(primitives_[i], key);
+      const PixelRect rect{clusters[c].first, clusters[c].second, rowBegin, rowEnd};
+      use = cache_->restore(bucket, c, rect, key, image);
+    }
+    if (use == ScreenTileCache::Use::Copied) continue;
+    for (const std::uint32_t i : members[c]) drawPrimitive(primitives_[i], image, rowBegin, rowEnd);
+    if (use == ScreenTileCache::Use::DrawAndStore) cache_->store(bucket, c, image);
+  }
+}
+
 void ScreenCompositor::drawRows(Image& image, int rowBegin, int rowEnd) {
   const int begin = std::max(0, rowBegin), end = std::min(image.height, rowEnd);
   if (begin >= end || buckets_.empty()) return;
   const int first = begin / kBucketRows;
   const int last = std::min((end - 1) / kBucketRows, static_cast<int>(buckets_.size()) - 1);
   if (first > last) return;
+  if (cache_ != nullptr && first == last && begin == first * kBucketRows &&
+      end == std::min(image.height, begin + kBucketRows)) {
+    drawBandCached(image, first, begin, end);
+    return;
+  }
   const std::vector<std::uint32_t>* visit = &buckets_[first];
   if (last > first) {  // each primitive once, in drawing order
     merged_.clear();

@@ -21,6 +21,8 @@
 
 #include "render/font_atlas.h"
 #include "render/image.h"
+#include "render/screen_blend.h"
+#include "render/screen_tiles.h"
 #include "render/vertex_batch.h"
 
 namespace scorpius::render {
@@ -35,7 +37,11 @@ namespace scorpius::render {
 // blending order per pixel is the commands' order, as in one pass.
 class ScreenCompositor {
  public:
-  ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts);
+  // With `cache` (kept by the renderer across frames, outliving the compositor) the blend
+  // tables are reused and bands drawn by drawRows(image, 16 * k, 16 * k + 16) copy the tiles
+  // whose primitives and underlying pixels did not change (render/screen_tiles.h).
+  ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
+                   ScreenTileCache* cache = nullptr);
   ~ScreenCompositor();
   ScreenCompositor(const ScreenCompositor&) = delete;
   ScreenCompositor& operator=(const ScreenCompositor&) = delete;
@@ -43,18 +49,25 @@ class ScreenCompositor {
   // Draws rows [rowBegin, rowEnd) of every Screen range into `image`.
   void drawRows(Image& image, int rowBegin, int rowEnd);
 
-  struct Tables;  // per-colour blend tables, built on first use
-
-  // One glyph quad (atlas set) or one triangle of the Screen ranges.
+  // One glyph quad (atlas set) or one triangle of the Screen ranges, with the columns
+  // [x0, x1) its pixels may lie in (one pixel of margin for snapping).
   struct Primitive {
     const UnlitVertex* v = nullptr;
     const FontAtlas::Coverage* atlas = nullptr;
+    int x0 = 0, x1 = 0;
   };
 
  private:
   void drawPrimitive(const Primitive& p, Image& image, int rowBegin, int rowEnd);
+  // One 16-row bucket through the tile cache: its primitives in clusters of overlapping
+  // columns, each cluster one tile.
+  void drawBandCached(Image& image, int bucket, int rowBegin, int rowEnd);
+  // Appends the bytes `p`'s drawing depends on to a tile's key.
+  static void appendKey(const Primitive& p, ScreenTileCache::Key& key);
 
-  std::unique_ptr<Tables> tables_;
+  blend::Tables ownTables_;  // without a cache
+  blend::Tables* tables_;
+  ScreenTileCache* cache_;
   std::vector<Primitive> primitives_;  // in drawing order
   // Per 16-row bucket of the image, the indices (ascending) of the primitives that may reach
   // it: a band of rows visits only its own few instead of every label's quads (45 bands x

@@ -67,12 +67,13 @@ VertexStream::~VertexStream() {
   glDeleteVertexArrays(1, &vao_);
 }
 
-void VertexStream::upload(const VertexBatch& batch) {
+void VertexStream::upload(const VertexBatch& batch, bool withScreen) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   const auto& world = batch.vertices(Space::World);
   const auto& screen = batch.vertices(Space::Screen);
   const auto worldBytes = static_cast<GLsizeiptr>(world.size() * sizeof(UnlitVertex));
-  const auto screenBytes = static_cast<GLsizeiptr>(screen.size() * sizeof(UnlitVertex));
+  const auto screenBytes =
+      withScreen ? static_cast<GLsizeiptr>(screen.size() * sizeof(UnlitVertex)) : GLsizeiptr{0};
   glBufferData(GL_ARRAY_BUFFER, worldBytes + screenBytes, nullptr, GL_STREAM_DRAW);
   if (worldBytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, worldBytes, world.data());
   if (screenBytes > 0) glBufferSubData(GL_ARRAY_BUFFER, worldBytes, screenBytes, screen.data());

@@ -75,7 +75,8 @@ class VertexStream {
   VertexStream(const VertexStream&) = delete;
   VertexStream& operator=(const VertexStream&) = delete;
 
-  void upload(const VertexBatch& batch);
+  // `withScreen` false leaves the screen vertices out (the CPU compositor draws them).
+  void upload(const VertexBatch& batch, bool withScreen = true);
   // Draws the uploaded ranges of one space with `mvp`, switching programs only where a range's
   // texturing differs from the previous one.
   void draw(const VertexBatch& batch, Space space, const UnlitPrograms& programs,

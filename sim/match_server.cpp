@@ -218,23 +218,23 @@ void MatchServer::deliver(const StepEvents& events) {
   }
 }
 
-StepEvents MatchServer::runCycle() {
+const StepEvents& MatchServer::runCycle() {
   if (config_.syncMode) {
     waitForSync();
   } else {
     pollPeers();
   }
   const auto commands = takeCommands();
-  StepEvents events = step(params_, state_, commands);
-  deliver(events);
-  for (const auto& e : events.events) {
+  step(params_, state_, commands, events_, perceptStorage_);
+  deliver(events_);
+  for (const auto& e : events_.events) {
     if (e.kind == EventKind::AgentRefused) {
       say("init refused for slot " + std::to_string(e.agent) + " (team full, taken or third team)");
     }
   }
   peers_.erase(std::remove_if(peers_.begin(), peers_.end(), [](const Peer& p) { return !p.alive; }),
                peers_.end());
-  return events;
+  return events_;
 }
 
 std::size_t MatchServer::connectedAgents() const {

@@ -48,8 +48,9 @@ class MatchServer {
   Status listen(const std::string& host = "127.0.0.1", std::uint16_t port = 3100);
   [[nodiscard]] std::uint16_t tcpPort() const { return listener_.port(); }
 
-  // One cycle. The events of the step are returned (percepts already delivered).
-  StepEvents runCycle();
+  // One cycle. The events of the step are returned (percepts already delivered); they live in
+  // the server, whose next cycle writes over them (their storage is reused for the match).
+  const StepEvents& runCycle();
 
   // Applies a command between cycles (trainer/monitor commands use this).
   SimState& mutableState() { return state_; }
@@ -92,6 +93,8 @@ class MatchServer {
   TcpListener listener_;
   int nextInProcessId_ = 1;
   std::string scratch_;
+  StepEvents events_;
+  PerceptStorage perceptStorage_;
 };
 
 }  // namespace scorpius::sim

@@ -62,33 +62,49 @@ std::optional<protocol::Polar> observe(const SimParams& p, SimState& s, const Ca
   return pol;
 }
 
-protocol::Vision see(const SimParams& p, SimState& s, AgentSlot slot,
-                     const std::array<Landmark, 8>& marks) {
+// The players' list written over: an entry keeps its strings and its part list.
+void setPlayer(std::vector<protocol::SeenPlayer>& players, std::size_t n, const AgentBody& other,
+               const protocol::Polar& pol) {
+  if (n == players.size()) players.emplace_back();
+  protocol::SeenPlayer& seen = players[n];
+  seen.team = other.teamName;
+  seen.id = other.id.unum;
+  seen.parts.resize(1);
+  seen.parts[0].name.clear();
+  seen.parts[0].pol = pol;
+}
+
+// Fills `v` (its lists reused) in the order the noise is drawn: landmarks, ball, players.
+void see(const SimParams& p, SimState& s, AgentSlot slot, const std::array<Landmark, 8>& marks,
+         protocol::Vision& v) {
   const AgentBody& a = s.agents[slot];
   const Camera camera(p, a);
-  protocol::Vision v;
+  v.landmarks.clear();
   v.landmarks.reserve(8);
-  if (p.profile.vision.seePlayers) v.players.reserve(s.agents.size());
   for (const Landmark& l : marks) {
     if (auto pol = observe(p, s, camera, l.pos_m)) {
-      v.landmarks.push_back({std::string(l.name), *pol});
+      v.landmarks.emplace_back();
+      v.landmarks.back().name = l.name;
+      v.landmarks.back().pol = *pol;
     }
   }
   v.ball = observe(p, s, camera, s.ball.pos_m);
+  std::size_t seen = 0;
   if (p.profile.vision.seePlayers) {
+    v.players.reserve(s.agents.size());
     for (AgentSlot o = 0; o < s.agents.size(); ++o) {
       const AgentBody& other = s.agents[o];
       if (o == slot || !other.connected || !other.hasBody || other.id.unum == 0) continue;
-      if (auto pol = observe(p, s, camera, other.pos_m)) {
-        v.players.push_back({other.teamName, other.id.unum, {{"", *pol}}});
-      }
+      if (auto pol = observe(p, s, camera, other.pos_m)) setPlayer(v.players, seen++, other, *pol);
     }
   }
+  v.players.resize(seen);
+  v.lines.clear();
+  v.myPos_m.reset();
   if (p.profile.vision.senseMyPos) {
     const double sign = a.id.side == Side::Right ? -1.0 : 1.0;  // mirrored (section 5.5.7)
     v.myPos_m = std::array<double, 3>{sign * a.pos_m.x(), sign * a.pos_m.y(), a.pos_m.z()};
   }
-  return v;
 }
 
 void hear(const SimParams& p, SimState& s, AgentSlot slot, protocol::Percept& out) {
@@ -154,26 +170,52 @@ bool inViewCone(const SimParams& p, const protocol::Polar& pol) {
 
 std::vector<AgentPercept> buildPercepts(const SimParams& p, SimState& s) {
   std::vector<AgentPercept> out;
+  PerceptStorage storage;
+  buildPercepts(p, s, out, storage);
+  return out;
+}
+
+void buildPercepts(const SimParams& p, SimState& s, std::vector<AgentPercept>& out,
+                   PerceptStorage& storage) {
+  // Last cycle's visions go back to their slots' storage before the list is written over.
+  for (AgentPercept& ap : out) {
+    if (!ap.percept.vision) continue;
+    if (storage.visions.size() <= ap.agent) storage.visions.resize(ap.agent + 1);
+    storage.visions[ap.agent] = std::move(*ap.percept.vision);
+    ap.percept.vision.reset();
+  }
   const bool vision = s.cycle % p.profile.vision.intervalCycles == 0;
   const bool agentState = s.cycle % p.profile.agentStateIntervalCycles == 0;
   const std::array<Landmark, 8> marks = landmarks(p);
-  out.reserve(s.agents.size());
+  std::size_t n = 0;
   for (AgentSlot slot = 0; slot < s.agents.size(); ++slot) {
     AgentBody& a = s.agents[slot];
     if (!a.connected || !a.hasBody) continue;
-    AgentPercept ap{slot, {}};
-    ap.percept.serverTime_s = serverTime_s(p, s);
-    ap.percept.gameState = gameState(p, s, a);
-    hear(p, s, slot, ap.percept);
+    if (n == out.size()) out.emplace_back();
+    AgentPercept& ap = out[n++];
+    ap.agent = slot;
+    protocol::Percept& pc = ap.percept;
+    pc.serverTime_s = serverTime_s(p, s);
+    pc.gameState = gameState(p, s, a);
+    pc.heard.clear();
+    hear(p, s, slot, pc);
+    pc.agentState.reset();
     if (agentState) {
-      ap.percept.agentState = protocol::AgentStatePercept{
-          static_cast<int>(std::lround(a.pan_rad * kDeg)),
-          static_cast<int>(std::lround(a.tilt_rad * kDeg)), a.battery, 23.0};
+      pc.agentState = protocol::AgentStatePercept{static_cast<int>(std::lround(a.pan_rad * kDeg)),
+                                                  static_cast<int>(std::lround(a.tilt_rad * kDeg)),
+                                                  a.battery, 23.0};
     }
-    if (vision) ap.percept.vision = see(p, s, slot, marks);
-    out.push_back(std::move(ap));
+    pc.otherPerceptors = 0;
+    if (vision) {
+      if (slot < storage.visions.size()) {
+        pc.vision.emplace(std::move(storage.visions[slot]));
+      } else {
+        pc.vision.emplace();
+      }
+      see(p, s, slot, marks, *pc.vision);
+    }
   }
-  return out;
+  out.resize(n);
 }
 
 }  // namespace scorpius::sim

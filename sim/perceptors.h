@@ -21,6 +21,9 @@ std::array<Landmark, 8> landmarks(const SimParams& params);
 
 // Builds this cycle's percepts (after the referee), one per agent with a body, by slot.
 std::vector<AgentPercept> buildPercepts(const SimParams& params, SimState& state);
+// The same percepts written over `out`, reusing its storage and `storage`'s (step_events.h).
+void buildPercepts(const SimParams& params, SimState& state, std::vector<AgentPercept>& out,
+                   PerceptStorage& storage);
 
 // Camera-relative polar coordinates of a world point seen from `agent` (no noise), degrees.
 protocol::Polar polarOf(const AgentBody& agent, const Eigen::Vector3d& point_m);

@@ -126,6 +126,10 @@ AgentSlot addAgent(SimState& state);
 void removeAgent(SimState& state, AgentSlot slot);
 
 StepEvents step(const SimParams& params, SimState& state, std::span<const AgentCommand> commands);
+// The same step written over `out` (its storage reused, with `storage`'s): the same events and
+// percepts as the form above gives.
+void step(const SimParams& params, SimState& state, std::span<const AgentCommand> commands,
+          StepEvents& out, PerceptStorage& storage);
 
 // Server and game time as the wire prints them.
 double serverTime_s(const SimParams& params, const SimState& state);

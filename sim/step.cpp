@@ -40,12 +40,19 @@ double gameTime_s(const SimParams& p, const SimState& s) {
 
 StepEvents step(const SimParams& params, SimState& state, std::span<const AgentCommand> commands) {
   StepEvents out;
+  PerceptStorage storage;
+  step(params, state, commands, out, storage);
+  return out;
+}
+
+void step(const SimParams& params, SimState& state, std::span<const AgentCommand> commands,
+          StepEvents& out, PerceptStorage& storage) {
+  out.events.clear();
   applyEffectors(params, state, commands, out.events);
   const auto touched = state.physics.world(params).step(params, state);
   updateReferee(params, state, touched, out.events);
   ++state.cycle;
-  out.percepts = buildPercepts(params, state);
-  return out;
+  buildPercepts(params, state, out.percepts, storage);
 }
 
 namespace {

@@ -43,4 +43,11 @@ struct StepEvents {
   std::vector<AgentPercept> percepts;  // by slot, ascending
 };
 
+// What step() reuses from cycle to cycle when a caller keeps it (MatchServer does): each slot's
+// Vision between its vision cycles, when its percept has none, so that the lists of a percept
+// are allocated once per match instead of every cycle. Holds no state of the match.
+struct PerceptStorage {
+  std::vector<protocol::Vision> visions;  // by slot
+};
+
 }  // namespace scorpius::sim

@@ -64,6 +64,60 @@ double apexHeight(double vz_mps, const ball::BallModelParams& bm) {
   return bm.restHeight_m + vz_mps / k - g / (k * k) * std::log1p(k * vz_mps / g);
 }
 
+// The first flight's height at horizontal distance b for a horizontal launch speed vx (the
+// model's own formulas, ball_model.cpp flyFor, with a = k b / vx and 1 - e^-kt = a):
+// Z = h0 + b tan e + (g / k^2) (a + ln(1 - a)). Negative when the flight never gets that far.
+double firstFlightHeight(double b, double vx, double elev, const ball::BallModelParams& bm) {
+  const double k = bm.airDecay_per_s;
+  const double a = k * b / vx;
+  if (!(a < 1.0)) return -1.0;
+  return bm.restHeight_m + b * std::tan(elev) + bm.gravity_mps2 / (k * k) * (a + std::log1p(-a));
+}
+
+// True when no ball of this elevation whose horizontal launch speed lies in [vxLow, vxHigh]
+// clears the blockers (clearsBlockers would refuse each). Z(b) grows with vx, and a flight is
+// concave in time: when even the slowest ball is above the ground at every blocker, each
+// reaches them all in its first flight, and there none is higher than the fastest. So one
+// blocker under which the fastest first flight stays low stops them all. The margins are far
+// above the model's rounding and its contact solve (1e-10 m).
+bool noLaunchClears(double elev, double vxLow, double vxHigh, const std::vector<Blocker>& blockers,
+                    const AgentParams& p) {
+  constexpr double kSpeedMargin = 1e-9;  // relative
+  constexpr double kHeightMargin_m = 1e-6;
+  constexpr double kSureFlight_mps = 0.2;  // phaseOf counts a launch airborne above 0.1 m/s up
+  const ball::BallModelParams& bm = p.ballModel;
+  const double low = vxLow * (1.0 - kSpeedMargin);
+  const double high = vxHigh * (1.0 + kSpeedMargin);
+  if (blockers.empty() || elev <= 1e-6 || !(low * std::tan(elev) > kSureFlight_mps)) return false;
+  bool oneLow = false;
+  for (const auto& b : blockers) {
+    if (!(firstFlightHeight(b.along_m, low, elev, bm) > bm.restHeight_m + kHeightMargin_m)) {
+      return false;
+    }
+    oneLow = oneLow || firstFlightHeight(b.along_m, high, elev, bm) <=
+                           p.players.maxInterceptHeight_m - kHeightMargin_m;
+  }
+  return oneLow;
+}
+
+// The full-power ball's horizontal launch speed at this elevation.
+double fullPowerSpeed(double elev, const AgentParams& p) {
+  return p.body.kickSpeedPerPowerAir_mps * p.body.maxKickForce * std::cos(elev);
+}
+
+// True when every ball of this elevation that can arrive with `arrival` left fails the
+// blockers, so that the power search, whose ball clearsBlockers would refuse, can be skipped
+// (an exact skip: the same elevations are refused). The horizontal speed falls by at least
+// kMin = min(k_air, k_roll) per metre in every phase (flight, contacts, rolling), so such a
+// ball leaves with vx >= arrival + kMin d, and with at most the full-power ball's.
+bool noArrivingPowerClears(double elev, double distance, double arrival,
+                           const std::vector<Blocker>& blockers, const AgentParams& p) {
+  if (!(arrival > 0.0)) return false;
+  const ball::BallModelParams& bm = p.ballModel;
+  const double kMin = std::min(bm.airDecay_per_s, bm.rollingDecay_per_s);
+  return noLaunchClears(elev, arrival + kMin * distance, fullPowerSpeed(elev, p), blockers, p);
+}
+
 // One kick at a fixed direction and elevation, its power varied.
 struct Kick {
   const Eigen::Vector2d& ball;
@@ -163,6 +217,10 @@ double powerFor(const Kick& kick, const std::vector<Blocker>& blockers,
     flight.reset();
     return maxPower;
   }
+  if (noArrivingPowerClears(kick.elev, kick.distance, kick.arrival, blockers, p)) {
+    flight.reset();
+    return maxPower;
+  }
   return bracketedPower(kick, flight, atMax - kick.arrival);
 }
 
@@ -170,6 +228,14 @@ double powerFor(const Kick& kick, const std::vector<Blocker>& blockers,
 
 ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest& request,
                                         const AgentParams& p) {
+  std::optional<ball::Trajectory> flight;
+  return canShootToPosition(wm, request, p, flight);
+}
+
+ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest& request,
+                                        const AgentParams& p,
+                                        std::optional<ball::Trajectory>& flightOut) {
+  flightOut.reset();
   ShootToPositionTrace out;
   out.target_m = request.target_m;
   if (!wm.ball.known()) {
@@ -187,7 +253,10 @@ ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest&
     std::optional<ball::Trajectory> flight;
     double power = p.body.maxKickForce;
     if (request.fullPower) {
+      const double vx = fullPowerSpeed(elev, p);
+      if (noLaunchClears(elev, vx, vx, blockers, p)) continue;  // as clearsBlockers would
       flight.emplace(kick.launch(power), p.ballModel);
+      if (elev == 0.0) flightOut = flight;  // the kick a refused full-power request makes
     } else {
       power = powerFor(kick, blockers, flight);
       if (!flight) continue;  // it cannot clear the blockers
@@ -203,10 +272,16 @@ ShootToPositionTrace canShootToPosition(const WorldModel& wm, const ShotRequest&
     out.power = std::max(power, 1.0);  // the server clamps powers below 1 up to 1
     out.launchSpeed_mps = kick.launch(power).vel_mps.norm();
     out.arrivalSpeed_mps = arrival;
+    if (out.power == power) {
+      flightOut = std::move(flight);
+    } else {
+      flightOut.reset();
+    }
     return out;
   }
   out.refusal = foundMin ? Refusal::TooFar : Refusal::TooSteep;
   if (!foundMin) out.minElevation_rad = p.body.maxKickDegree_rad + kElevationStep_rad;
+  if (!request.fullPower) flightOut.reset();
   return out;
 }
 

@@ -3,10 +3,13 @@
 // ball over every opponent on the way (the minimum angle) and check it against MaxKickDegree,
 // then the power that brings the ball there and check it against MaxKickForce.
 
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "agent/decide/agent_params.h"
 #include "agent/world/world_model.h"
+#include "soccer/ball_trajectory.h"
 #include "soccer/decision_trace.h"
 
 namespace scorpius::agent {
@@ -22,5 +25,14 @@ struct ShotRequest {
 [[nodiscard]] ShootToPositionTrace canShootToPosition(const WorldModel& wm,
                                                       const ShotRequest& request,
                                                       const AgentParams& p);
+
+// The same, and `flight` gets the trajectory of the kick of the verdict, when it was solved on
+// the way: at elevation_rad with MaxKickForce (fullPower) or with `power` (otherwise) towards
+// the target; for a refused full-power request, the one at elevation 0. Empty otherwise, and
+// when the power was clamped up to 1 (the kick made is then not the ball solved).
+[[nodiscard]] ShootToPositionTrace canShootToPosition(const WorldModel& wm,
+                                                      const ShotRequest& request,
+                                                      const AgentParams& p,
+                                                      std::optional<ball::Trajectory>& flight);
 
 }  // namespace scorpius::agent

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -50,10 +51,17 @@ double goalieReachAt(const WorldModel& wm, const Eigen::Vector2d& xy, double z,
   return std::abs(dz) >= reach ? -1.0 : std::sqrt(reach * reach - dz * dz);
 }
 
+// The most goalieReachAt can be at xy, at any height.
+double goalieReachBound(const WorldModel& wm, const Eigen::Vector2d& xy, const AgentParams& p) {
+  const bool inArea = wm.field.halfLength() - xy.x() <= p.body.catchAreaDepth_m &&
+                      std::abs(xy.y()) <= p.body.catchAreaHalfWidth_m;
+  return inArea ? p.players.goalieReach_m : p.players.opponentReach_m;
+}
+
 // Fills Tg, Tb and dt from the path point where the goalie is soonest relative to the ball.
 void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const BallState& shot,
                        const ball::Trajectory& path, double distance_m, ShootTargetTrace& t,
-                       const AgentParams& p) {
+                       BoundScratch& scratch, const AgentParams& p) {
   const auto tb = path.timeToCover(distance_m);
   t.Tb_s = tb ? *tb + p.body.kickDelay_s : kNoGoalieTime_s;
   t.Tg_s = kNoGoalieTime_s;
@@ -68,25 +76,55 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
   // Every point is bounded first without the ball model: the ball only ever slows down (drag,
   // contacts, rolling), so its time to cover s is convex in s and at most the chord's
   // (s / d) times its time to the line; the goalie's reach is at most his catch reach. With
-  // playerTimeLowerBound <= playerTimeTo no margin is below that bound. Only the points whose
-  // bound can still beat the least margin ask the trajectory, then the drive (exact prunes).
+  // playerTimeLowerBound <= playerTimeTo no margin is below that bound, and a run of points
+  // is bounded at once by the nearest point of its segment and its latest ball. Only the
+  // points whose bound can still beat the least margin ask the trajectory, then the drive
+  // (exact prunes: the least margin and its point do not change).
   const int steps = std::max(1, static_cast<int>(std::ceil(distance_m / kPathStep_m)));
   const double maxReach = std::max(p.players.goalieReach_m, p.players.opponentReach_m);
   constexpr double kSlack_s = 1e-9;  // rounding of the ball times against their chord
-  std::vector<BoundedPoint> order;
-  order.reserve(static_cast<std::size_t>(steps));
-  for (int i = 1; i <= steps; ++i) {
-    const Eigen::Vector2d xy = from + (distance_m * i / steps) * u;
-    const double latestBall_s =
-        p.body.kickDelay_s + *tb * (static_cast<double>(i) / steps) + t.Tr_s + kSlack_s;
-    order.push_back(
-        {p.players.reaction_s +
-             playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, maxReach, p.body) -
-             latestBall_s,
-         i});
-  }
+  // Point k of the visit is path point i = k + 1 (i = steps is on the line).
+  const auto pointAt = [&](int i) -> Eigen::Vector2d {
+    return from + (distance_m * i / steps) * u;
+  };
+  const auto reachBound = [&](const Eigen::Vector2d& xy) { return goalieReachBound(wm, xy, p); };
+  const auto latestBall = [&](int i) {
+    return p.body.kickDelay_s + *tb * (static_cast<double>(i) / steps) + t.Tr_s + kSlack_s;
+  };
+  const auto blockBound = [&](int first, int last) {
+    return p.players.reaction_s +
+           playerTimeLowerBoundToSegment(goalie->pos_m, goalie->vel_mps, pointAt(first + 1),
+                                         pointAt(last + 1), maxReach, p.body) -
+           latestBall(last + 1);
+  };
+  // Inside a block the ball's time is bounded by the chord between the block's ends (the
+  // time is convex in s everywhere, so on every interval), which is far tighter than the
+  // chord of the whole path: two model times per block spare most points their visit.
+  double chordFirst_s = 0.0, chordSlope_s = 0.0;  // per point index, from the block's first
+  int chordFrom = -1;                             // -1: no chord, the whole path's
+  const auto enterBlock = [&](int first, int last) {
+    chordFrom = -1;
+    const auto t0 = path.timeToCover(distance_m * (first + 1) / steps);
+    const auto t1 = path.timeToCover(distance_m * (last + 1) / steps);
+    if (!t0 || !t1) return;
+    chordFrom = first;
+    chordFirst_s = *t0;
+    chordSlope_s = last > first ? (*t1 - *t0) / (last - first) : 0.0;
+  };
+  const auto pointBound = [&](int k) -> std::optional<double> {
+    const double latest = chordFrom < 0 ? latestBall(k + 1)
+                                        : p.body.kickDelay_s + chordFirst_s +
+                                              chordSlope_s * (k - chordFrom) + t.Tr_s + kSlack_s;
+    // The reach at a point is at most its catch reach inside the catch area, the body's
+    // outside (goalieReachAt), whatever the ball's height there.
+    const Eigen::Vector2d xy = pointAt(k + 1);
+    return p.players.reaction_s +
+           playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, reachBound(xy), p.body) -
+           latest;
+  };
   LeastMargin least{t.dt_s};
-  visitByBound(order, least, [&](int i) {
+  const auto visit = [&](int k) {
+    const int i = k + 1;
     const double s = distance_m * i / steps;
     const auto tbi = path.timeToCover(s);
     if (!tbi) return;
@@ -96,16 +134,18 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
     const double tb_i = *tbi + p.body.kickDelay_s;
     const double tgLow = p.players.reaction_s +
                          playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, reach, p.body);
-    if (least.pruned(tgLow - (tb_i + t.Tr_s), i)) return;
+    if (least.pruned(tgLow - (tb_i + t.Tr_s), k)) return;
     const double tg_i =
         p.players.reaction_s + playerTimeTo(goalie->pos_m, goalie->vel_mps, xy, reach, p.body);
     const double dt_i = tg_i - (tb_i + t.Tr_s);
-    if (!least.improves(dt_i, i)) return;
-    least = {dt_i, i};
+    if (!least.improves(dt_i, k)) return;
+    least = {dt_i, k};
     t.dt_s = dt_i;
     t.Tg_s = tg_i;
     t.Tb_s = tb_i;
-  });
+  };
+  visitBlocksByBound(steps, least, blockBound, enterBlock, pointBound, visit, scratch.blocks,
+                     scratch.points);
 }
 
 // Field players on the path stop a ball lower than maxInterceptHeight where they stand; the
@@ -268,6 +308,9 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
   const int levels = std::max(1, p.shoot.heightTargets);
   const double half = std::max(0.0, wm.field.goalWidth_m / 2 - p.shoot.postMargin_m);
   const PlayerBelief* goalie = findGoalie(wm);
+  BoundScratch scratch;
+  std::vector<double> behindTime(static_cast<std::size_t>(n),
+                                 std::numeric_limits<double>::quiet_NaN());
   out.targets.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(levels));
   double best = -1e9;
   // Ground targets first (indices 0..n-1 as with one level), then each aerial level.
@@ -282,7 +325,7 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
       // doubles as the free functions of ball_model.h, so the verdicts do not change).
       std::optional<ball::Trajectory> path;
       if (level == 0) {
-        t.shot = canShootToPosition(wm, {target, p.shoot.shotArrivalSpeed_mps, true}, p);
+        t.shot = canShootToPosition(wm, {target, p.shoot.shotArrivalSpeed_mps, true}, p, path);
       } else {
         t.shot = aerialShot(wm, goalie, target, z, path, p);
       }
@@ -291,11 +334,14 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
       if (launched) {
         const Eigen::Vector2d d = target - wm.ballPos();
         const double dir = std::atan2(d.y(), d.x());
-        t.Tr_s = timeBehindBall(wm, dir, p);
+        // Every level of a lateral target is the same kick direction: the same Tr.
+        double& tr = behindTime[static_cast<std::size_t>(i)];
+        if (std::isnan(tr)) tr = timeBehindBall(wm, dir, p);
+        t.Tr_s = tr;
         const BallState shot =
             launchedBall(wm.ballPos(), dir, t.shot.elevation_rad, p.body.maxKickForce, p);
         if (!path) path.emplace(shot, p.ballModel);
-        timeAgainstGoalie(wm, goalie, shot, *path, t.shot.distance_m, t, p);
+        timeAgainstGoalie(wm, goalie, shot, *path, t.shot.distance_m, t, scratch, p);
       }
       // A ball lifted over a player on the way may still be rising at the goal: over the bar.
       if (t.shot.ok && launched && !underTheBar(wm, t.shot, *path)) {

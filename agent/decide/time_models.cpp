@@ -85,6 +85,21 @@ double playerTimeLowerBound(const Eigen::Vector2d& from, const Eigen::Vector2d& 
   return run ? travelTimeLowerBound(run->distance_m, body, run->alongSpeed_mps) : 0.0;
 }
 
+double playerTimeLowerBoundToSegment(const Eigen::Vector2d& from, const Eigen::Vector2d& vel,
+                                     const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                     double reach_m, const BodyParams& body) {
+  // The points the makers bound lie on the segment up to their rounding (about 1e-15 m); the
+  // slacks keep this bound below each of theirs anyway.
+  constexpr double kSlack_m = 1e-9;
+  constexpr double kSpeedSlack = 1e-12;
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((from - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const double dist = (from - (a + t * ab)).norm();
+  const double speed = vel.norm() * (1.0 + kSpeedSlack) + kSpeedSlack;
+  return travelTimeLowerBound(dist - reach_m - kSlack_m, body, speed);
+}
+
 BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad, double elevation_rad,
                        double power, const AgentParams& p) {
   const bool air = elevation_rad > 1e-6;

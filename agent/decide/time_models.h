@@ -36,6 +36,15 @@ namespace scorpius::agent {
                                           const Eigen::Vector2d& to, double reach_m,
                                           const BodyParams& body);
 
+// A lower bound of playerTimeLowerBound (so of playerTimeTo) to every point within about 1e-9 m
+// of the segment [a, b], reach_m at most: the nearest point of the segment and the player's
+// whole speed counted towards it (the bound grows with the distance and falls with the speed).
+[[nodiscard]] double playerTimeLowerBoundToSegment(const Eigen::Vector2d& from,
+                                                   const Eigen::Vector2d& vel,
+                                                   const Eigen::Vector2d& a,
+                                                   const Eigen::Vector2d& b, double reach_m,
+                                                   const BodyParams& body);
+
 // The ball right after a kick from `ball` towards direction_rad (own frame).
 [[nodiscard]] BallState launchedBall(const Eigen::Vector2d& ball, double direction_rad,
                                      double elevation_rad, double power, const AgentParams& p);
@@ -86,6 +95,45 @@ void visitByBound(std::vector<BoundedPoint>& points, const LeastMargin& least, V
   for (const BoundedPoint& b : points) {
     if (b.bound > least.value) break;
     if (!least.pruned(b.bound, b.index)) visit(b.index);
+  }
+}
+
+// Scratch space of visitBlocksByBound, kept by a maker across its paths.
+struct BoundScratch {
+  std::vector<BoundedPoint> blocks;
+  std::vector<BoundedPoint> points;
+};
+
+// Consecutive path points bounded together by visitBlocksByBound.
+inline constexpr int kBoundBlock = 16;
+
+// visitByBound over points 0..n-1 in blocks of kBoundBlock: `blockBound(first, last)` is a lower
+// bound of every margin in [first, last], `pointBound(i)` of point i's (nullopt: no margin, the
+// point is skipped). Blocks go in ascending bound order and fall to the prune as a whole (by
+// their lowest index, which is LeastMargin's tie rule), so most points of a long path never get
+// a bound of their own. The least margin and its point do not depend on the order (LeastMargin),
+// so the result is the one a forward scan over every point finds. `blocks` and `points` are
+// scratch space, passed in so that the hot loops do not allocate.
+// `enterBlock(first, last)` runs before the points of a block get their bounds.
+template <typename BlockBound, typename EnterBlock, typename PointBound, typename Visit>
+void visitBlocksByBound(int n, const LeastMargin& least, BlockBound&& blockBound,
+                        EnterBlock&& enterBlock, PointBound&& pointBound, Visit&& visit,
+                        std::vector<BoundedPoint>& blocks, std::vector<BoundedPoint>& points) {
+  blocks.clear();
+  for (int first = 0; first < n; first += kBoundBlock) {
+    blocks.push_back({blockBound(first, std::min(n, first + kBoundBlock) - 1), first});
+  }
+  std::sort(blocks.begin(), blocks.end());
+  for (const BoundedPoint& b : blocks) {
+    if (b.bound > least.value) break;
+    if (least.pruned(b.bound, b.index)) continue;
+    points.clear();
+    const int last = std::min(n, b.index + kBoundBlock);
+    enterBlock(b.index, last - 1);
+    for (int i = b.index; i < last; ++i) {
+      if (const auto bound = pointBound(i)) points.push_back({*bound, i});
+    }
+    visitByBound(points, least, visit);
   }
 }
 

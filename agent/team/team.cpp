@@ -1,6 +1,7 @@
 #include "agent/team/team.h"
 
 #include <chrono>
+#include <optional>
 #include <utility>
 
 namespace scorpius::agent {
@@ -8,20 +9,83 @@ namespace scorpius::agent {
 Team::Team(TeamConfig config, PlayAssets assets)
     : config_(std::move(config)), assets_(std::move(assets)) {}
 
+Result<TeamEngines> TeamEngines::load(const std::string& assetDir) {
+  auto strategy = StrategyEngine::load(assetDir + "/fuzzy/strategy.fll");
+  if (!strategy) return strategy.error();
+  auto passType = PassTypeEngine::load(assetDir + "/fuzzy/pass_type.fll");
+  if (!passType) return passType.error();
+  auto positioning = PositioningEngine::load(assetDir + "/fuzzy/positioning.fll");
+  if (!positioning) return positioning.error();
+  return TeamEngines{assetDir, std::move(strategy.value()), std::move(passType.value()),
+                     std::move(positioning.value())};
+}
+
+Result<const TeamEngines*> TeamEngineCache::forDir(const std::string& assetDir) {
+  for (const auto& set : sets_) {
+    if (set->assetDir == assetDir) return set.get();
+  }
+  auto loaded = TeamEngines::load(assetDir);
+  if (!loaded) return loaded.error();
+  sets_.push_back(std::make_unique<TeamEngines>(std::move(loaded.value())));
+  return sets_.back().get();
+}
+
+namespace {
+
+// loadPlayAssets' files in its order (params, formation, then the engines when the caller
+// gave none), with the caller's engines cloned in; then the server profile's body.
+Result<PlayAssets> teamAssets(const TeamConfig& config, const TeamEngines* shared) {
+  auto params = loadAgentParams(config.assetDir + "/params/agent.json");
+  if (!params) return params.error();
+  auto form = loadFormation(config.assetDir + "/formations/" + config.formation + ".json");
+  if (!form) return form.error();
+  std::optional<PlayAssets> assets;
+  if (shared) {
+    assets.emplace(PlayAssets{std::move(params.value()), std::move(form.value()),
+                              shared->strategy.clone(), shared->passType.clone(),
+                              shared->positioning.clone()});
+  } else {
+    auto own = TeamEngines::load(config.assetDir);
+    if (!own) return own.error();
+    assets.emplace(PlayAssets{std::move(params.value()), std::move(form.value()),
+                              std::move(own.value().strategy), std::move(own.value().passType),
+                              std::move(own.value().positioning)});
+  }
+  if (!config.serverProfile.empty()) {  // the body of the server we play on (team_config.h)
+    auto body = loadBodyForServerProfile(config.serverProfile, assets->params.body);
+    if (!body) return body.error();
+    assets->params.body = body.value();
+  }
+  return std::move(*assets);
+}
+
+}  // namespace
+
 Result<std::unique_ptr<Team>> Team::create(
     TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports) {
+  return createWith(std::move(config), std::move(ports), nullptr);
+}
+
+Result<std::unique_ptr<Team>> Team::create(TeamConfig config,
+                                           std::vector<std::unique_ptr<protocol::AgentPort>> ports,
+                                           const TeamEngines& engines) {
+  if (engines.assetDir != config.assetDir) {
+    return Error{"team " + config.name + ": fuzzy engines loaded from " + engines.assetDir +
+                 ", the team plays from " + config.assetDir};
+  }
+  return createWith(std::move(config), std::move(ports), &engines);
+}
+
+Result<std::unique_ptr<Team>> Team::createWith(
+    TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports,
+    const TeamEngines* engines) {
   const std::string who = "team " + config.name;
   if (ports.empty()) return Error{who + ": no ports to play over"};
   if (ports.size() > 11) {
     return Error{who + ": " + std::to_string(ports.size()) + " ports, at most 11 players"};
   }
-  auto assets = loadPlayAssets(config.assetDir, config.formation);
+  auto assets = teamAssets(config, engines);
   if (!assets) return Error{who + ": " + assets.error().message};
-  if (!config.serverProfile.empty()) {  // the body of the server we play on (team_config.h)
-    auto body = loadBodyForServerProfile(config.serverProfile, assets.value().params.body);
-    if (!body) return Error{who + ": " + body.error().message};
-    assets.value().params.body = body.value();
-  }
   std::unique_ptr<Team> team(new Team(std::move(config), std::move(assets.value())));
   for (std::size_t i = 0; i < ports.size(); ++i) {
     const int unum = static_cast<int>(i) + 1;

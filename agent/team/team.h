@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "agent/connection/agent_connection.h"
@@ -21,12 +22,44 @@
 
 namespace scorpius::agent {
 
+// The three fuzzy engines of one asset folder (fuzzy/*.fll). Loading samples their lookup
+// surfaces through fuzzylite (the pass-type surface alone is 121 x 49 inferences, about 0.2 s),
+// and the surfaces are immutable afterwards, so a caller that creates several teams loads
+// them once and every team takes clones: each clone owns its own fuzzylite engine (infer()
+// mutates it) and shares the surfaces read-only through a shared_ptr to const.
+struct TeamEngines {
+  std::string assetDir;  // the folder they were loaded from; Team::create checks it
+  StrategyEngine strategy;
+  PassTypeEngine passType;
+  PositioningEngine positioning;
+
+  // Errors name the file, as loadPlayAssets' do.
+  static Result<TeamEngines> load(const std::string& assetDir);
+};
+
+// The engines of every asset folder a caller plays from, each folder loaded on first use. The
+// caller owns it and keeps it as long as it creates teams (an embedded match's setup, a
+// tournament's matches); a team needs it only inside Team::create.
+class TeamEngineCache {
+ public:
+  Result<const TeamEngines*> forDir(const std::string& assetDir);
+
+ private:
+  std::vector<std::unique_ptr<TeamEngines>> sets_;
+};
+
 class Team {
  public:
   // Loads the assets, creates one player per port (at most 11) and sends each its
   // (scene ...). Errors: a bad asset file (named), no ports, more than 11.
   static Result<std::unique_ptr<Team>> create(
       TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports);
+  // The same with engines loaded by the caller (clones of them, see TeamEngines); they must
+  // come from config.assetDir (an error names both folders otherwise). The players play
+  // exactly as with the first form: the clones' surfaces are the same samples.
+  static Result<std::unique_ptr<Team>> create(
+      TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports,
+      const TeamEngines& engines);
 
   // One cycle for every player. An error names the player (port closed, bad percept, the
   // server gave the other side than config.hint).
@@ -50,6 +83,10 @@ class Team {
   };
 
   Team(TeamConfig config, PlayAssets assets);
+  // Both create()s: engines nullptr loads the team's own.
+  static Result<std::unique_ptr<Team>> createWith(
+      TeamConfig config, std::vector<std::unique_ptr<protocol::AgentPort>> ports,
+      const TeamEngines* engines);
   Status stepPlayer(std::size_t i);
 
   TeamConfig config_;

@@ -154,9 +154,14 @@ SplitRun runSplit(const Options& o) {
   agent::TeamConfig lc = c.left, rc = c.right;
   lc.hint = Side::Left;
   rc.hint = Side::Right;
-  auto left = agent::Team::create(lc, elevenPorts(server));
+  agent::TeamEngineCache engines;  // as EmbeddedMatch::create: one load for both teams
+  auto le = engines.forDir(lc.assetDir);
+  if (!le) fail("left team: " + le.error().message);
+  auto left = agent::Team::create(lc, elevenPorts(server), *le.value());
   if (!left) fail("left team: " + left.error().message);
-  auto right = agent::Team::create(rc, elevenPorts(server));
+  auto re = engines.forDir(rc.assetDir);
+  if (!re) fail("right team: " + re.error().message);
+  auto right = agent::Team::create(rc, elevenPorts(server), *re.value());
   if (!right) fail("right team: " + right.error().message);
   SplitRun r;
   auto finished = [&] {

@@ -33,7 +33,10 @@ std::vector<std::unique_ptr<protocol::AgentPort>> connect(sim::MatchServer& serv
   return ports;
 }
 
-MatchOutcome playMatch(std::uint64_t seed, double gameSeconds, int players) {
+// shared: both teams take clones of these engines (Team::create's second form); nullptr: each
+// team loads its own.
+MatchOutcome playMatch(std::uint64_t seed, double gameSeconds, int players,
+                       const TeamEngines* shared = nullptr) {
   MatchOutcome out;
   sim::MatchServerConfig sc;
   sc.log = [&out](const std::string& line) { out.log.push_back(line); };
@@ -42,8 +45,10 @@ MatchOutcome playMatch(std::uint64_t seed, double gameSeconds, int players) {
   lc.hint = Side::Left;
   TeamConfig rc = baselineTeam("Baseline", kAssets);
   rc.hint = Side::Right;
-  auto left = Team::create(lc, connect(server, players));
-  auto right = Team::create(rc, connect(server, players));
+  auto left = shared ? Team::create(lc, connect(server, players), *shared)
+                     : Team::create(lc, connect(server, players));
+  auto right = shared ? Team::create(rc, connect(server, players), *shared)
+                      : Team::create(rc, connect(server, players));
   EXPECT_TRUE(left.ok()) << (left.ok() ? "" : left.error().message);
   EXPECT_TRUE(right.ok()) << (right.ok() ? "" : right.error().message);
   if (!left.ok() || !right.ok()) return out;
@@ -115,6 +120,43 @@ TEST(Team, CreateRejectsBadInput) {
       << missing.error().message;
   EXPECT_FALSE(parseTeamKind("scorpio").ok());
   EXPECT_EQ(parseTeamKind("baseline").value(), TeamKind::Baseline);
+}
+
+// Engines loaded once and shared (EmbeddedMatch, the tournament, bench_match): the clones share
+// the sampled surfaces and the teams play the match of teams that load their own.
+TEST(Team, SharedEnginesPlayTheSameMatchAsOwnEngines) {
+  TeamEngineCache cache;
+  auto engines = cache.forDir(kAssets);
+  ASSERT_TRUE(engines.ok()) << engines.error().message;
+  auto again = cache.forDir(kAssets);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(engines.value(), again.value());  // loaded once
+  const TeamEngines& e = *engines.value();
+  EXPECT_EQ(&e.passType.clone().surface(), &e.passType.surface());
+  EXPECT_EQ(&e.strategy.clone().surface(), &e.strategy.surface());
+  EXPECT_EQ(&e.positioning.clone().surface(), &e.positioning.surface());
+  const MatchOutcome own = playMatch(7, 5.0, 2);
+  const MatchOutcome shared = playMatch(7, 5.0, 2, &e);
+  EXPECT_EQ(own.agentsAtEnd, 4u);
+  ASSERT_EQ(own.actionsLeft.size(), 2u);
+  EXPECT_FALSE(own.actionsLeft[0].empty());
+  EXPECT_EQ(own.hash, shared.hash);
+  EXPECT_EQ(own.kicks, shared.kicks);
+  EXPECT_EQ(own.touches, shared.touches);
+  EXPECT_EQ(own.actionsLeft, shared.actionsLeft);
+
+  sim::MatchServerConfig sc;
+  sc.log = [](const std::string&) {};
+  sim::MatchServer server(sim::defaultSimParams(), 1, sc);
+  auto elsewhere = Team::create(scorpiusTeam("Scorpius", "/elsewhere"), connect(server, 1), e);
+  ASSERT_FALSE(elsewhere.ok());
+  EXPECT_NE(elsewhere.error().message.find("fuzzy engines loaded from " + kAssets),
+            std::string::npos)
+      << elsewhere.error().message;
+  auto missing = cache.forDir("/nonexistent");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("/nonexistent/fuzzy/strategy.fll"), std::string::npos)
+      << missing.error().message;
 }
 
 TEST(Team, OnePlayerFinishesItsHandshakeAndTraces) {

@@ -1,6 +1,8 @@
 // Number atoms in the forms the real server prints (fixtures README section 1.3).
 #include "protocol/sexpr_number.h"
 
+#include "protocol/sexpr_reader.h"
+
 #include <gtest/gtest.h>
 
 #include <charconv>
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace scorpius::protocol {
 namespace {
@@ -134,6 +137,50 @@ TEST(SExprNumber, ShortDecimalsMatchFromCharsBitForBit) {
   for (const char* other : {"", "-", ".", "1e5", "1.2.3", "nan", "12x", "1234567890123456"}) {
     EXPECT_FALSE(scanShortDouble(other, v)) << other;
   }
+}
+
+// SExprReader::nextShortDouble (the percept reader's numbers) gives the tokens next() gives and,
+// exactly when scanShortDouble accepts the atom, scanShortDouble's value: on the numbers of a
+// real sphere-agent percept and on atoms that only start like one.
+TEST(SExprNumber, NextShortDoubleIsNextWithScanShortDoublesValue) {
+  const std::string percept =
+      "(time (now 57.74))(GS (sl 0) (sr 0) (t 0.00) (pm BeforeKickOff))(See (G2R (pol 17.55 "
+      "-3.00 4.58)) (G1R (pol 17.52 3.81 4.57)) (F1R (pol 18.64 18.46 1.45)) (F2R (pol 18.62 "
+      "-20.04 1.73)) (B (pol 8.51 -0.21 -0.11)) (mypos -0.25 0.36 0.04))";
+  std::vector<std::string> texts = {percept};
+  for (const char* atom : {"-0.00", "12", "-", ".", "1e5", "1.2.3", "nan", "12x", "1.5-",
+                           "1234567890123456", "123456789012345", "0.000000000000001", "-.5"}) {
+    for (const char* after : {"", " ", ")", "(", "\x01"}) {
+      texts.push_back(std::string("(a ") + atom + after + ")");
+      texts.push_back(std::string(atom) + after);
+    }
+  }
+  int shortOnes = 0;
+  for (const std::string& text : texts) {
+    SExprReader plain(text), fused(text);
+    for (int k = 0; k < 200; ++k) {
+      double v = 7.0;
+      bool isShort = false;
+      const SExprReader::Token a = plain.next();
+      const SExprReader::Token b = fused.nextShortDouble(v, isShort);
+      ASSERT_EQ(a, b) << text << " token " << k;
+      ASSERT_EQ(plain.offset(), fused.offset()) << text;
+      ASSERT_EQ(plain.depth(), fused.depth()) << text;
+      if (a == SExprReader::Token::Atom) {
+        ASSERT_EQ(plain.atom(), fused.atom()) << text;
+        double expected = 0.0;
+        ASSERT_EQ(isShort, scanShortDouble(plain.atom(), expected)) << plain.atom();
+        if (isShort) {
+          ASSERT_EQ(std::memcmp(&v, &expected, sizeof v), 0) << plain.atom();
+          ++shortOnes;
+        }
+      } else {
+        ASSERT_FALSE(isShort);
+      }
+      if (a == SExprReader::Token::End || a == SExprReader::Token::Error) break;
+    }
+  }
+  EXPECT_GT(shortOnes, 30);
 }
 
 }  // namespace

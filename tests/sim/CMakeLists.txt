@@ -14,4 +14,5 @@ scorpius_test(sim_tests
     referee_restart_test.cpp
     ball_model_calibration_test.cpp
     percept_stream_test.cpp
+    percept_reuse_test.cpp
   DEPS sim protocol)
