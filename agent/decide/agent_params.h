@@ -143,10 +143,6 @@ struct AttackParams {
   double spotOffsetY_m = 1.5;  // and from the goal's centre line
   // GoodToGoal, nothing better: shoot from this near their goal (0: off; it cost on 20 matches)
   double shootAnyway_m = 0.0;
-  // GoodToGoal: within this of their goal a safe dribble goes before a pass (0: off)
-  double dribbleAtGoal_m = 0.0;
-  // Attack / GoodToGoal: the accepted pass nearest their goal, if it gains this much (0: off)
-  double forwardPassGain_m = 0.0;
 };
 
 struct AgentParams {

@@ -157,11 +157,6 @@ void addPlay(std::vector<Entry>& t, AgentParams& a) {
   t.push_back({"attack", "spotOffsetY_m", &k.spotOffsetY_m, "and from the goal's centre line"});
   t.push_back({"attack", "shootAnyway_m", &k.shootAnyway_m,
                "GoodToGoal with nothing better: shoot from this near their goal (0: off)"});
-  t.push_back({"attack", "dribbleAtGoal_m", &k.dribbleAtGoal_m,
-               "GoodToGoal: within this of their goal a safe dribble goes before a pass (0: off)"});
-  t.push_back(
-      {"attack", "forwardPassGain_m", &k.forwardPassGain_m,
-       "Attack/GoodToGoal: the accepted pass nearest their goal if it gains this (0: off)"});
 }
 
 std::vector<Entry> table(AgentParams& a) {

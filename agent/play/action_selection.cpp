@@ -65,23 +65,6 @@ Verdict checkDribble(const SelectionInputs& in) {
   return {false, std::string(refusalName(d.refusal))};
 }
 
-Verdict checkDribbleAtGoal(const SelectionInputs& in) {
-  if (!in.attackEnabled) return {false, "attacking dribbles switched off"};
-  if (!in.dribbleAtGoal) return {false, "not GoodToGoal near their goal"};
-  return checkDribble(in);
-}
-
-Verdict checkPassForward(const SelectionInputs& in) {
-  if (!in.attackEnabled) return {false, "attacking passes switched off"};
-  const PassTrace& p = in.phase1.pass;
-  if (in.forwardPass < 0 || in.forwardPass >= static_cast<int>(p.candidates.size())) {
-    return {false, "not attacking, or no accepted pass nearer their goal"};
-  }
-  const auto& c = p.candidates[static_cast<std::size_t>(in.forwardPass)];
-  return {true, std::string(passTypeName(c.type)) + " pass forward to #" +
-                    std::to_string(c.receiver.unum) + fmt(", risk %.2f", c.risk)};
-}
-
 Verdict checkShootAnyway(const SelectionInputs& in) {
   if (!in.attackEnabled) return {false, "attacking shots switched off"};
   if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};

@@ -3,8 +3,7 @@
 // (style-by-example.md §7.4). With the ball: Shoot if a goal target has dt > 0, else Pass
 // (PassToShooter first for the full team: a receiver who will have a shot, attack_play.h;
 // then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
-// dribble DM found the cone safe (DribbleAtGoal puts that before the pass in GoodToGoal near
-// their goal, to draw their keeper out), else ShootAnyway (full team, near their goal), else Clear.
+// dribble DM found the cone safe, else ShootAnyway (full team, near their goal), else Clear.
 // Without the ball: Intercept if we are our team's nearest player to the ball (§IV.A), else Run
 // (the full team's attackers to their finishing spots, attack_play.h), else Mark, else go to the
 // strategic Position. selectAction runs the list in order, records every check it tried and stops
@@ -50,8 +49,6 @@ struct SelectionInputs {
   std::string_view shotPassReason{};
   bool hasRunSpot = false;     // an attacker's finishing spot applies (attack_play.h)
   int blockedShotTarget = -1;  // GoodToGoal: the keeper's slowest target (ShootAnyway)
-  bool dribbleAtGoal = false;  // GoodToGoal near their goal: a safe dribble before a pass
-  int forwardPass = -1;        // Attack / GoodToGoal: the accepted pass nearest their goal
 };
 
 struct Verdict {
@@ -69,8 +66,6 @@ Verdict checkShoot(const SelectionInputs& in);
 Verdict checkPassToShooter(const SelectionInputs& in);
 Verdict checkPass(const SelectionInputs& in);
 Verdict checkDribble(const SelectionInputs& in);
-Verdict checkDribbleAtGoal(const SelectionInputs& in);
-Verdict checkPassForward(const SelectionInputs& in);
 Verdict checkShootAnyway(const SelectionInputs& in);
 Verdict checkClear(const SelectionInputs& in);
 Verdict checkIntercept(const SelectionInputs& in);
@@ -79,11 +74,9 @@ Verdict checkMark(const SelectionInputs& in);
 Verdict checkPosition(const SelectionInputs& in);
 
 // Fig. 10, in priority order.
-inline constexpr std::array<Check, 8> kWithBall{{
+inline constexpr std::array<Check, 6> kWithBall{{
     {"Shoot", PlayAction::Shoot, &checkShoot},
     {"PassToShooter", PlayAction::Pass, &checkPassToShooter},
-    {"DribbleAtGoal", PlayAction::Dribble, &checkDribbleAtGoal},
-    {"PassForward", PlayAction::Pass, &checkPassForward},
     {"Pass", PlayAction::Pass, &checkPass},
     {"Dribble", PlayAction::Dribble, &checkDribble},
     {"ShootAnyway", PlayAction::Shoot, &checkShootAnyway},

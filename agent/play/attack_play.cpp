@@ -105,22 +105,6 @@ int blockedShotTarget(const WorldModel& wm, const ShootTrace& shoot, const Attac
   return best;
 }
 
-int forwardPassCandidate(const WorldModel& wm, const PassTrace& pass, double gain_m) {
-  if (gain_m <= 0.0 || !wm.ball.known()) return -1;
-  int best = -1;
-  double bestLeft = (wm.theirGoal() - wm.ballPos()).norm() - gain_m;
-  for (std::size_t i = 0; i < pass.candidates.size(); ++i) {
-    const PassCandidateTrace& c = pass.candidates[i];
-    if (!c.ok) continue;
-    const double left = (wm.theirGoal() - c.target_m).norm();
-    if (left < bestLeft) {
-      best = static_cast<int>(i);
-      bestLeft = left;
-    }
-  }
-  return best;
-}
-
 std::optional<Eigen::Vector2d> finishingSpot(const FieldGeometry& field, const FormationSlot& slot,
                                              const Eigen::Vector2d& ball, const AttackParams& a) {
   if (slot.role != Role::Attacker || !ball.allFinite() || ball.x() < a.runFromX_m) {

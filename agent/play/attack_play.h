@@ -44,11 +44,6 @@ struct ShotPass {
 [[nodiscard]] int blockedShotTarget(const WorldModel& wm, const ShootTrace& shoot,
                                     const AttackParams& a);
 
-// Attack / GoodToGoal: the accepted candidate nearest their goal that takes the ball at least
-// gain_m nearer it, or -1 (gain_m <= 0: off). The pass DM's own choice is the least risky one,
-// often square or back, which gives the attack up.
-[[nodiscard]] int forwardPassCandidate(const WorldModel& wm, const PassTrace& pass, double gain_m);
-
 // An attacker's finishing spot while the ball is beyond runFromX_m, else nullopt (own frame).
 [[nodiscard]] std::optional<Eigen::Vector2d> finishingSpot(const FieldGeometry& field,
                                                            const FormationSlot& slot,

@@ -242,21 +242,14 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   Phase1Result r;  // only the decision makers the selection can consult this cycle
   ShotPass shotPass;
   int blockedShot = -1;
-  bool dribbleAtGoal = false;
-  int forwardPass = -1;
   if (hasBall) {
     r.shoot = shootToGoal(wm, p);
     r.pass = evaluatePasses(wm, inputs.choosePass, p);
     if (switches_.dribble) r.dribble = canDribble(wm, inputs.dribbleDirection_rad, p);
     if (switches_.strategy && !r.shoot.ok) {
       shotPass = findShotPass(wm, r.pass, p, assets_.params.attack);
-      if (s.strategyValue >= static_cast<double>(Strategy::Attack) - 0.5) {
-        forwardPass = forwardPassCandidate(wm, r.pass, assets_.params.attack.forwardPassGain_m);
-      }
       if (strategyFromValue(s.strategyValue) == Strategy::GoodToGoal) {
         blockedShot = blockedShotTarget(wm, r.shoot, assets_.params.attack);
-        dribbleAtGoal =
-            (wm.theirGoal() - wm.ballPos()).norm() < assets_.params.attack.dribbleAtGoal_m;
       }
     }
   } else if (switches_.marking && !nearest) {
@@ -273,9 +266,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            shotPass.candidate,
                            shotPass.reason,
                            s.runSpot.has_value(),
-                           blockedShot,
-                           dribbleAtGoal,
-                           forwardPass};
+                           blockedShot};
   // The checks go straight into the trace (nothing else writes trace.checks on this path).
   const std::size_t firstCheck = trace.checks.size();
   Selection sel = selectAction(in, trace.checks);
@@ -283,7 +274,6 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
       trace.checks.size() > firstCheck ? std::string_view(trace.checks.back().name) : "";
   // PassToShooter plays its own candidate, and the trace says so (overlays draw the chosen).
   if (lastCheck == "PassToShooter") r.pass.chosen = shotPass.candidate;
-  if (lastCheck == "PassForward") r.pass.chosen = forwardPass;
   writePhase1Trace(trace, wm, r, p);
   // ShootAnyway kicks at its target; the trace keeps the DM's own verdict (no dt > 0).
   if (lastCheck == "ShootAnyway") {

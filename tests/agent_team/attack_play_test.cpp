@@ -141,8 +141,8 @@ TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   si.blockedShotTarget = best;
   std::vector<CheckTrace> checks;
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Shoot);
-  EXPECT_EQ(names(checks), (Names{"Shoot-", "PassToShooter-", "DribbleAtGoal-", "PassForward-",
-                                  "Pass-", "Dribble-", "ShootAnyway+"}));
+  EXPECT_EQ(names(checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway+"}));
   EXPECT_NE(checks.back().reason.find("keeper slowest"), std::string::npos);
 }
 
@@ -168,76 +168,6 @@ TEST(AttackPlay, AttackersTakeTheirFinishingSpotsInTheAttackingThird) {
   std::vector<CheckTrace> checks;
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Run);
   EXPECT_EQ(names(checks), (Names{"Intercept-", "Run+"}));
-}
-
-}  // namespace
-}  // namespace scorpius::agent
-
-namespace scorpius::agent {
-namespace {
-
-PassCandidateTrace candidate(int unum, Eigen::Vector2d target, bool ok) {
-  PassCandidateTrace c;
-  c.receiver = {Side::Left, static_cast<std::uint8_t>(unum)};
-  c.target_m = target;
-  c.ok = ok;
-  return c;
-}
-
-TEST(AttackPlay, PassForwardTakesTheAcceptedReceiverNearestTheirGoal) {
-  // Ball at x = 5 (10 m from their goal centre at x = 15): a square pass, a refused one nearer
-  // their goal, the nearest accepted one and a back pass.
-  const WorldModel wm = onTheBall({4.7, 0.0}, {5.0, 0.0});
-  PassTrace t;
-  t.candidates = {candidate(7, {5.0, 4.0}, true), candidate(10, {12.0, 1.0}, false),
-                  candidate(11, {9.0, -2.0}, true), candidate(4, {0.0, 0.0}, true)};
-  EXPECT_EQ(forwardPassCandidate(wm, t, 1.0), 2);   // #11, 6.3 m from their goal
-  EXPECT_EQ(forwardPassCandidate(wm, t, 0.0), -1);  // switched off
-  EXPECT_EQ(forwardPassCandidate(wm, t, 4.0), -1);  // #11 gains only 3.7 m
-  // The selection plays it before the least risky pass, only for the full team.
-  Phase1Result r;
-  r.pass = t;
-  r.pass.chosen = 3;
-  SelectionInputs si{.wm = wm, .phase1 = r};
-  si.hasBall = true;
-  si.nearestToBall = true;
-  si.forwardPass = 2;
-  std::vector<CheckTrace> off;
-  EXPECT_EQ(selectAction(si, off).action, PlayAction::Pass);
-  EXPECT_EQ(off[3].name, "PassForward");
-  EXPECT_FALSE(off[3].applies);
-  si.attackEnabled = true;
-  std::vector<CheckTrace> on;
-  EXPECT_EQ(selectAction(si, on).action, PlayAction::Pass);
-  ASSERT_EQ(on.size(), 4u);
-  EXPECT_TRUE(on[3].applies);
-  EXPECT_NE(on[3].reason.find("forward to #11"), std::string::npos) << on[3].reason;
-}
-
-TEST(AttackPlay, DribbleAtGoalGoesBeforeThePassOnlyWhenOnAndTheConeIsClear) {
-  const WorldModel wm = onTheBall({10.7, 0.0}, {11.0, 0.0});
-  Phase1Result r;
-  r.pass.candidates = {candidate(7, {8.0, 3.0}, true)};
-  r.pass.chosen = 0;
-  r.dribble.ok = true;
-  SelectionInputs si{.wm = wm, .phase1 = r};
-  si.hasBall = true;
-  si.nearestToBall = true;
-  si.attackEnabled = true;
-  si.dribbleAtGoal = true;
-  std::vector<CheckTrace> on;
-  EXPECT_EQ(selectAction(si, on).action, PlayAction::Dribble);
-  EXPECT_EQ(names(on), (Names{"Shoot-", "PassToShooter-", "DribbleAtGoal+"}));
-  // Not GoodToGoal near their goal (or the baseline): the pass DM's pass, as before.
-  si.dribbleAtGoal = false;
-  std::vector<CheckTrace> off;
-  EXPECT_EQ(selectAction(si, off).action, PlayAction::Pass);
-  EXPECT_FALSE(off[2].applies);
-  // On, but the cone is not clear: the pass.
-  r.dribble.ok = false;
-  si.dribbleAtGoal = true;
-  std::vector<CheckTrace> blocked;
-  EXPECT_EQ(selectAction(si, blocked).action, PlayAction::Pass);
 }
 
 }  // namespace
