@@ -20,8 +20,10 @@ Result<MatchConfig> configFor(const TournamentPlan& plan, std::uint64_t seed) {
   c.seed = seed;
   c.seconds = plan.setup.seconds;
   const bool swapped = swappedForSeed(seed);
-  c.left = swapped ? std::move(b).value() : std::move(a).value();
-  c.right = swapped ? std::move(a).value() : std::move(b).value();
+  auto& leftSpec = swapped ? b : a;
+  auto& rightSpec = swapped ? a : b;
+  c.left = std::move(leftSpec).value();
+  c.right = std::move(rightSpec).value();
   if (c.left.name == c.right.name) c.right.name += "2";  // the server needs two team names
   return c;
 }

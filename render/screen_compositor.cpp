@@ -318,7 +318,8 @@ void ScreenCompositor::appendKey(const Primitive& p, ScreenTileCache::Key& key) 
     const auto* b = static_cast<const std::uint8_t*>(data);
     key.insert(key.end(), b, b + bytes);
   };
-  append(&p.atlas, sizeof p.atlas);
+  const auto atlasId = reinterpret_cast<std::uintptr_t>(p.atlas);  // identity, not contents
+  append(&atlasId, sizeof atlasId);
   // What the drawing reads: a glyph quad is its first and third vertices (isGlyphQuad), a
   // triangle its three.
   if (p.atlas != nullptr) {

@@ -149,7 +149,7 @@ double bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
   const double grid = maxPower / (1 << kPowerBisections);
   double lower = 0.0, upper = maxPower;  // no ball at power 0; enough at max (checked)
   double fLower = -kick.arrival, fUpper = maxSpeedMargin;  // arrival speed minus the wanted
-  std::optional<ball::Trajectory> upperFlight = std::move(flight);
+  std::optional<ball::Trajectory> upperFlight = std::exchange(flight, std::nullopt);
   int side = 0;
   for (int i = 0; i < kMaxFalsiSteps && upper - lower > 0.5 * grid; ++i) {
     double x = upper - fUpper * (upper - lower) / (fUpper - fLower);

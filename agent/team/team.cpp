@@ -41,13 +41,12 @@ Result<PlayAssets> teamAssets(const TeamConfig& config, const TeamEngines* share
   if (!form) return form.error();
   std::optional<PlayAssets> assets;
   if (shared) {
-    assets.emplace(PlayAssets{std::move(params.value()), std::move(form.value()),
-                              shared->strategy.clone(), shared->passType.clone(),
-                              shared->positioning.clone()});
+    assets.emplace(PlayAssets{params.value(), std::move(form.value()), shared->strategy.clone(),
+                              shared->passType.clone(), shared->positioning.clone()});
   } else {
     auto own = TeamEngines::load(config.assetDir);
     if (!own) return own.error();
-    assets.emplace(PlayAssets{std::move(params.value()), std::move(form.value()),
+    assets.emplace(PlayAssets{params.value(), std::move(form.value()),
                               std::move(own.value().strategy), std::move(own.value().passType),
                               std::move(own.value().positioning)});
   }

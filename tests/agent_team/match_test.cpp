@@ -29,6 +29,7 @@ struct MatchOutcome {
 
 std::vector<std::unique_ptr<protocol::AgentPort>> connect(sim::MatchServer& server, int n) {
   std::vector<std::unique_ptr<protocol::AgentPort>> ports;
+  ports.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) ports.push_back(server.connectInProcess());
   return ports;
 }

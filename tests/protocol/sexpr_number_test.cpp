@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -129,7 +131,7 @@ TEST(SExprNumber, ShortDecimalsMatchFromCharsBitForBit) {
     double fast = 0.0, expected = 0.0;
     ASSERT_TRUE(scanShortDouble(buf, fast)) << buf;
     std::from_chars(buf, buf + std::strlen(buf), expected);
-    ASSERT_EQ(std::memcmp(&fast, &expected, sizeof fast), 0) << buf;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(fast), std::bit_cast<std::uint64_t>(expected)) << buf;
   }
   double v = 1.0;
   ASSERT_TRUE(scanShortDouble("-0.00", v));
@@ -171,7 +173,8 @@ TEST(SExprNumber, NextShortDoubleIsNextWithScanShortDoublesValue) {
         double expected = 0.0;
         ASSERT_EQ(isShort, scanShortDouble(plain.atom(), expected)) << plain.atom();
         if (isShort) {
-          ASSERT_EQ(std::memcmp(&v, &expected, sizeof v), 0) << plain.atom();
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(v), std::bit_cast<std::uint64_t>(expected))
+              << plain.atom();
           ++shortOnes;
         }
       } else {

@@ -22,12 +22,13 @@ struct Scripted {
 void join(Scripted& m) {
   for (int i = 0; i < 10; ++i) {
     const AgentSlot a = addAgent(m.s);
+    const int pair = i / 2;  // one of each team per uniform number
     const std::vector<AgentCommand> scene = {{a, {protocol::SceneCommand{"sphere.rsg", -1}}}};
     (void)step(m.p, m.s, scene);
     const std::vector<AgentCommand> init = {
         {a,
-         {protocol::InitCommand{i / 2 + 1, i % 2 ? "Reds" : "Blues"},
-          protocol::BeamCommand{-1.5 - 1.5 * (i / 2), 2.0 * (i / 2) - 4.0, 0}}}};
+         {protocol::InitCommand{pair + 1, i % 2 ? "Reds" : "Blues"},
+          protocol::BeamCommand{-1.5 - 1.5 * pair, 2.0 * pair - 4.0, 0}}}};
     (void)step(m.p, m.s, init);
   }
 }
