@@ -22,6 +22,14 @@ struct PlayAssets {
   PositioningEngine positioning;
 };
 
+// The three fuzzy engines of one asset folder (assetDir/fuzzy/*.fll); errors name the file.
+struct PlayEngines {
+  StrategyEngine strategy;
+  PassTypeEngine passType;
+  PositioningEngine positioning;
+};
+Result<PlayEngines> loadPlayEngines(const std::string& assetDir);
+
 // assetDir is the folder holding params/, formations/ and fuzzy/; errors name the file.
 Result<PlayAssets> loadPlayAssets(const std::string& assetDir, const std::string& formation);
 

@@ -10,14 +10,10 @@ Team::Team(TeamConfig config, PlayAssets assets)
     : config_(std::move(config)), assets_(std::move(assets)) {}
 
 Result<TeamEngines> TeamEngines::load(const std::string& assetDir) {
-  auto strategy = StrategyEngine::load(assetDir + "/fuzzy/strategy.fll");
-  if (!strategy) return strategy.error();
-  auto passType = PassTypeEngine::load(assetDir + "/fuzzy/pass_type.fll");
-  if (!passType) return passType.error();
-  auto positioning = PositioningEngine::load(assetDir + "/fuzzy/positioning.fll");
-  if (!positioning) return positioning.error();
-  return TeamEngines{assetDir, std::move(strategy.value()), std::move(passType.value()),
-                     std::move(positioning.value())};
+  auto engines = loadPlayEngines(assetDir);
+  if (!engines) return engines.error();
+  return TeamEngines{assetDir, std::move(engines.value().strategy),
+                     std::move(engines.value().passType), std::move(engines.value().positioning)};
 }
 
 Result<const TeamEngines*> TeamEngineCache::forDir(const std::string& assetDir) {
