@@ -71,7 +71,7 @@ void FixtureServer::serve(std::vector<ServerSession> sessions) {
     for (std::size_t i = 0; i < sessions.size(); ++i) {
       if (listenFd_ < 0) listenFd_ = listenOn(port_);
       runSession(sessions[i]);
-      ::close(listenFd_);
+      if (listenFd_ >= 0) ::close(listenFd_);  // no client came: runSession kept it open
       listenFd_ = -1;
       std::this_thread::sleep_for(std::chrono::milliseconds(sessions[i].gapBeforeReturn_ms));
     }
@@ -91,6 +91,11 @@ void FixtureServer::runSession(const ServerSession& s) {
   if (::poll(&p, 1, 10000) <= 0) return;  // no client within 10 s: the test fails on its own
   const int client = ::accept(listenFd_, nullptr, nullptr);
   if (client < 0) return;
+  // One client per session: the port closes now, so a client that reconnects while this
+  // session is ending is refused instead of landing in the backlog of a listener that is about
+  // to close (which it would count as one more connect, then see reset).
+  ::close(listenFd_);
+  listenFd_ = -1;
   for (const std::string& payload : s.payloads) {
     std::string framed;
     (void)protocol::appendFrame(framed, payload);
