@@ -54,11 +54,16 @@ double contactTime(const BallState& s, const BallModelParams& p) {
   double t = (vz0 + std::sqrt(vz0 * vz0 + 2.0 * g * drop)) / g;  // drag-free estimate
   const double apex = vz0 > 0.0 ? std::log(1.0 + k * vz0 / g) / k : 0.0;
   t = std::max(t, apex + 1e-6);
+  // flyFor's vertical motion alone (its own expressions, so the same doubles): the Newton
+  // steps never need the horizontal one.
+  const double terminal = g / k;
   for (int i = 0; i < 12; ++i) {  // quadratic convergence: 3-5 steps reach 1e-10 m
-    const BallState at = flyFor(s, t, p);
-    const double f = at.pos_m.z() - h;
-    if (std::abs(f) < 1e-10 || at.vel_mps.z() >= 0.0) break;
-    t -= f / at.vel_mps.z();
+    const double decay = std::exp(-k * t);
+    const double z = z0 + ((vz0 + terminal) * (1.0 - decay) / k - terminal * t);
+    const double vz = (vz0 + terminal) * decay - terminal;
+    const double f = z - h;
+    if (std::abs(f) < 1e-10 || vz >= 0.0) break;
+    t -= f / vz;
   }
   return std::max(0.0, t);
 }
@@ -215,36 +220,66 @@ Eigen::Vector2d stopPoint(const BallState& s, const BallModelParams& p) {
   return out;
 }
 
-Trajectory::Trajectory(const BallState& s, const BallModelParams& p) : p_(p) {
-  const double ka = p.airDecay_per_s;
-  walkSegments(
-      s, p,
-      [&](const BallState& start, double duration) {
-        const double vh = horizontalSpeed(start);
-        flights_[static_cast<std::size_t>(flightCount_++)] = {
-            start, duration, vh, vh * (1.0 - std::exp(-ka * duration)) / ka};
-        return false;
-      },
-      [&](const BallState& start) { roll_ = start; });
+Trajectory::Trajectory(const BallState& s, const BallModelParams& p) : p_(p), next_(s) {}
+
+Trajectory::Trajectory(const Trajectory& other)
+    : p_(other.p_),
+      flightCount_(other.flightCount_),
+      next_(other.next_),
+      rolling_(other.rolling_),
+      roll_(other.roll_) {
+  std::copy_n(other.flights_.begin(), flightCount_, flights_.begin());
 }
 
-// predict()'s walk over the stored segments.
+Trajectory& Trajectory::operator=(const Trajectory& other) {
+  if (this == &other) return *this;
+  p_ = other.p_;
+  flightCount_ = other.flightCount_;
+  next_ = other.next_;
+  rolling_ = other.rolling_;
+  roll_ = other.roll_;
+  std::copy_n(other.flights_.begin(), flightCount_, flights_.begin());
+  return *this;
+}
+
+// One step of walkSegments: the same operations on the same states, so the stored flights and
+// the rolling remainder are those the whole walk gives.
+bool Trajectory::solveNext() const {
+  if (rolling_) return false;
+  if (flightCount_ < kMaxContacts && phaseOf(next_, p_) == BallPhase::Airborne) {
+    const double ka = p_.airDecay_per_s;
+    const double tc = contactTime(next_, p_);
+    const double vh = horizontalSpeed(next_);
+    flights_[static_cast<std::size_t>(flightCount_)] = {next_.pos_m, next_.vel_mps, tc, vh,
+                                                        vh * (1.0 - std::exp(-ka * tc)) / ka};
+    next_ = bounce(flyFor(next_, tc, p_), flightCount_ == 0, p_);
+    ++flightCount_;
+    return true;
+  }
+  roll_ = next_;
+  roll_.pos_m.z() = p_.restHeight_m;
+  roll_.vel_mps.z() = 0.0;
+  rolling_ = true;
+  return false;
+}
+
+// predict()'s walk over the stored segments, solving the next ones when it runs out of them.
 BallState Trajectory::at(double dt_s) const {
   double left = std::max(0.0, dt_s);
-  for (int i = 0; i < flightCount_; ++i) {
+  for (int i = 0; i < flightCount_ || solveNext(); ++i) {
     const Flight& f = flights_[static_cast<std::size_t>(i)];
-    if (f.duration_s >= left) return flyFor(f.start, left, p_);
+    if (f.duration_s >= left) return flyFor(BallState{f.startPos_m, f.startVel_mps}, left, p_);
     left -= f.duration_s;
   }
   return rollFor(roll_, left, p_);
 }
 
-// timeToCover()'s walk over the stored segments.
+// timeToCover()'s walk over the stored segments, solving the next ones when it runs out.
 std::optional<double> Trajectory::timeToCover(double distance_m) const {
   double remaining = distance_m;
   double elapsed = 0.0;
   const double ka = p_.airDecay_per_s;
-  for (int i = 0; i < flightCount_; ++i) {
+  for (int i = 0; i < flightCount_ || solveNext(); ++i) {
     const Flight& f = flights_[static_cast<std::size_t>(i)];
     if (remaining <= f.covered_m) {
       return elapsed - std::log(1.0 - ka * remaining / f.horizontalSpeed_mps) / ka;

@@ -4,6 +4,12 @@
 // functions of ball_model.h walk every flight again, Newton solve of each contact included,
 // on each question. at() and timeToCover() run the same operations in the same order on the
 // stored segments, so they give the free functions' doubles bit for bit.
+// The contacts are solved lazily, in order, as far as a question needs them: most questions
+// are about the ball up to a target a few metres away, and a pass or a shot at a target
+// keeps bouncing on long after it (the later flights were half of a trajectory's cost).
+// A question past the solved flights solves the next ones exactly as the full walk would, so
+// the answers do not depend on the order of the questions. The lazy state makes the const
+// queries write to the object: one Trajectory is not for concurrent use by several threads.
 
 #include <array>
 #include <optional>
@@ -23,17 +29,30 @@ class Trajectory {
   // The contacts a prediction follows at most (ball_model.cpp stops there too).
   static constexpr int kMaxContacts = 24;
 
+  Trajectory(const Trajectory& other);
+  Trajectory& operator=(const Trajectory& other);
+  ~Trajectory() = default;
+
  private:
+  // No member initializers: a trajectory is made for every power a search tries, and the
+  // slots past flightCount_ are never read, so they are left unset rather than zeroed.
   struct Flight {
-    BallState start;
-    double duration_s = 0.0;
-    double horizontalSpeed_mps = 0.0;  // at the start of the flight
-    double covered_m = 0.0;            // horizontal distance of the whole flight
+    Eigen::Vector3d startPos_m;  // the state the flight starts from
+    Eigen::Vector3d startVel_mps;
+    double duration_s;
+    double horizontalSpeed_mps;  // at the start of the flight
+    double covered_m;            // horizontal distance of the whole flight
   };
+  // Solves the next flight (true), or, once the ball no longer flies, the rolling remainder
+  // (false, and every later call returns false at once).
+  bool solveNext() const;
+
   BallModelParams p_;
-  std::array<Flight, kMaxContacts> flights_{};
-  int flightCount_ = 0;
-  BallState roll_;  // start of the rolling remainder
+  mutable std::array<Flight, kMaxContacts> flights_;  // the first flightCount_ are solved
+  mutable int flightCount_ = 0;
+  mutable BallState next_;        // the state the next flight starts from (after its bounce)
+  mutable bool rolling_ = false;  // all flights solved; roll_ holds the rolling remainder
+  mutable BallState roll_;        // start of the rolling remainder
 };
 
 }  // namespace scorpius::ball

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "agent/decide/flight_bounds.h"
 #include "agent/decide/time_models.h"
 #include "soccer/ball_model.h"
 #include "soccer/ball_trajectory.h"
@@ -56,24 +58,6 @@ bool clearsBlockers(const ball::Trajectory& ball, const std::vector<Blocker>& bl
   return true;
 }
 
-// The highest point of a ball launched upwards at vz_mps: its first apex (later flights start
-// slower, drag takes from every one). With linear drag, z_max = h0 + vz/k - (g/k^2) ln(1 + k vz/g).
-double apexHeight(double vz_mps, const ball::BallModelParams& bm) {
-  const double k = bm.airDecay_per_s;
-  const double g = bm.gravity_mps2;
-  return bm.restHeight_m + vz_mps / k - g / (k * k) * std::log1p(k * vz_mps / g);
-}
-
-// The first flight's height at horizontal distance b for a horizontal launch speed vx (the
-// model's own formulas, ball_model.cpp flyFor, with a = k b / vx and 1 - e^-kt = a):
-// Z = h0 + b tan e + (g / k^2) (a + ln(1 - a)). Negative when the flight never gets that far.
-double firstFlightHeight(double b, double vx, double elev, const ball::BallModelParams& bm) {
-  const double k = bm.airDecay_per_s;
-  const double a = k * b / vx;
-  if (!(a < 1.0)) return -1.0;
-  return bm.restHeight_m + b * std::tan(elev) + bm.gravity_mps2 / (k * k) * (a + std::log1p(-a));
-}
-
 // True when no ball of this elevation whose horizontal launch speed lies in [vxLow, vxHigh]
 // clears the blockers (clearsBlockers would refuse each). Z(b) grows with vx, and a flight is
 // concave in time: when even the slowest ball is above the ground at every blocker, each
@@ -105,17 +89,56 @@ double fullPowerSpeed(double elev, const AgentParams& p) {
   return p.body.kickSpeedPerPowerAir_mps * p.body.maxKickForce * std::cos(elev);
 }
 
-// True when every ball of this elevation that can arrive with `arrival` left fails the
-// blockers, so that the power search, whose ball clearsBlockers would refuse, can be skipped
-// (an exact skip: the same elevations are refused). The horizontal speed falls by at least
-// kMin = min(k_air, k_roll) per metre in every phase (flight, contacts, rolling), so such a
-// ball leaves with vx >= arrival + kMin d, and with at most the full-power ball's.
-bool noArrivingPowerClears(double elev, double distance, double arrival,
+// True when every ball of this elevation with a horizontal launch speed of at most vxHigh,
+// launched at most vzHigh upwards, is at or under the intercept height at one blocker b that
+// it reaches: in its first flight it is no higher there than the fastest one (Z(b) grows with
+// vx), and after it no higher than laterFlightsApex. Only for balls that reach every blocker.
+bool lowAtABlocker(double elev, double vxHigh, double vzHigh, const std::vector<Blocker>& blockers,
+                   const AgentParams& p) {
+  constexpr double kSpeedMargin = 1e-9;  // relative
+  constexpr double kHeightMargin_m = 1e-6;
+  const double lowest = p.players.maxInterceptHeight_m - kHeightMargin_m;
+  const auto later = laterFlightsApex(vzHigh, p.ballModel);
+  if (!later || *later > lowest) return false;
+  const double high = vxHigh * (1.0 + kSpeedMargin);
+  return std::any_of(blockers.begin(), blockers.end(), [&](const Blocker& b) {
+    return firstFlightHeight(b.along_m, high, elev, p.ballModel) <= lowest;
+  });
+}
+
+// The least power from which on every ball of this elevation arrives at `distance` with
+// `arrival` left (sureArrivingSpeed as its horizontal launch speed).
+double sureArrivingPower(double elev, double distance, double arrival, const AgentParams& p) {
+  constexpr double kMargin = 1e-9;  // relative: the launch's own rounding
+  const double perPower = p.body.kickSpeedPerPowerAir_mps * std::cos(elev);
+  if (!(perPower > 0.0)) return std::numeric_limits<double>::infinity();
+  return sureArrivingSpeed(distance, arrival, p.ballModel) / perPower * (1.0 + kMargin);
+}
+
+// True when every ball of this elevation that can arrive with `arrival` left and was kicked
+// with at most capPower fails the blockers, so that the power search, whose ball
+// clearsBlockers would refuse, can be skipped (an exact skip: the same elevations are
+// refused). The horizontal speed falls by at least kMin = min(k_air, k_roll) per metre in every
+// phase (flight, contacts, rolling), so such a ball leaves with vx >= arrival + kMin d, and
+// with at most capPower's. An arriving ball passes every blocker (they stand short of the
+// target), so a ball that never rises above the intercept height, or one blocker under which
+// every such ball is low, in its first flight or in a later one, refuses them all.
+bool noArrivingPowerClears(double elev, double distance, double arrival, double capPower,
                            const std::vector<Blocker>& blockers, const AgentParams& p) {
-  if (!(arrival > 0.0)) return false;
+  constexpr double kSpeedMargin = 1e-9;  // relative
+  constexpr double kApexSlack_m = 1e-9;  // rounding of the model's own height
+  if (!(arrival > 0.0) || blockers.empty()) return false;
   const ball::BallModelParams& bm = p.ballModel;
+  const double speed = p.body.kickSpeedPerPowerAir_mps * capPower;
+  const double vxHigh = speed * std::cos(elev);
+  const double vzHigh = speed * std::sin(elev);
+  if (apexHeight(vzHigh * (1.0 + kSpeedMargin), bm) + kApexSlack_m <=
+      p.players.maxInterceptHeight_m) {
+    return true;
+  }
   const double kMin = std::min(bm.airDecay_per_s, bm.rollingDecay_per_s);
-  return noLaunchClears(elev, arrival + kMin * distance, fullPowerSpeed(elev, p), blockers, p);
+  if (noLaunchClears(elev, arrival + kMin * distance, vxHigh, blockers, p)) return true;
+  return lowAtABlocker(elev, vxHigh, vzHigh, blockers, p);
 }
 
 // One kick at a fixed direction and elevation, its power varied.
@@ -141,9 +164,12 @@ struct Kick {
 // bisection runs its own steps unchanged and only asks the model for a midpoint inside the
 // bracket. The arrival speed grows with the power, so a midpoint at or above `upper` is
 // enough and one at or below `lower` is not, as its own trajectory would have said.
-// `flight` gets the trajectory of the returned power.
-double bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
-                      double maxSpeedMargin) {
+// `flight` gets the trajectory of the returned power. Each time `upper` falls, the search
+// asks `refusedUpTo(upper)` whether every arriving ball up to that power (the result is at most
+// the grid point at or above it) is refused anyway; then it stops: nullopt, `flight` empty.
+template <typename RefusedUpTo>
+std::optional<double> bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
+                                     double maxSpeedMargin, RefusedUpTo&& refusedUpTo) {
   constexpr int kMaxFalsiSteps = 8;
   const double maxPower = kick.p.body.maxKickForce;
   const double grid = maxPower / (1 << kPowerBisections);
@@ -158,6 +184,7 @@ double bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
     const double v = kick.speed(x, f);
     const double margin = v - kick.arrival;
     if (v >= kick.arrival) {  // the former bisection's test
+      if (refusedUpTo(x)) return std::nullopt;
       upper = x;
       fUpper = margin;
       upperFlight = std::move(f);
@@ -179,6 +206,7 @@ double bracketedPower(const Kick& kick, std::optional<ball::Trajectory>& flight,
     } else if (mid > lower) {
       std::optional<ball::Trajectory> f;
       isEnough = kick.speed(mid, f) >= kick.arrival;
+      if (isEnough && refusedUpTo(mid)) return std::nullopt;
       if (isEnough) upperFlight = std::move(f);
       (isEnough ? upper : lower) = mid;
     }
@@ -206,6 +234,21 @@ double powerFor(const Kick& kick, const std::vector<Blocker>& blockers,
     flight.emplace(kick.launch(std::min(power, maxPower)), p.ballModel);
     return power;
   }
+  // The search returns the least power on its grid whose ball arrives (the arrival speed
+  // grows with the power), so at most the grid point at or above any power known to arrive:
+  // refusedUpTo(that power) means no ball the search can return clears the blockers. With
+  // sureArrivingPower within MaxKickForce, the full-power ball arrives too, and an elevation
+  // no such ball can clear is skipped before any trajectory.
+  const double grid = maxPower / (1 << kPowerBisections);
+  const auto refusedUpTo = [&](double arriving) {
+    const double cap = std::min(maxPower, arriving + grid * (1.0 + 1e-9));
+    return noArrivingPowerClears(kick.elev, kick.distance, kick.arrival, cap, blockers, p);
+  };
+  const double sure = sureArrivingPower(kick.elev, kick.distance, kick.arrival, p);
+  if (sure <= maxPower && refusedUpTo(sure)) {
+    flight.reset();
+    return maxPower;
+  }
   const double atMax = kick.speed(maxPower, flight);
   if (atMax < kick.arrival) return maxPower * 2.0;
   // Every power that arrives passes the blockers (they stand short of the target); with an
@@ -217,11 +260,16 @@ double powerFor(const Kick& kick, const std::vector<Blocker>& blockers,
     flight.reset();
     return maxPower;
   }
-  if (noArrivingPowerClears(kick.elev, kick.distance, kick.arrival, blockers, p)) {
+  if (sure > maxPower && refusedUpTo(maxPower)) {
     flight.reset();
     return maxPower;
   }
-  return bracketedPower(kick, flight, atMax - kick.arrival);
+  // A power the search finds on its way to arrive bounds the result as `sure` does.
+  if (const auto power = bracketedPower(kick, flight, atMax - kick.arrival, refusedUpTo)) {
+    return *power;
+  }
+  flight.reset();
+  return maxPower;
 }
 
 }  // namespace

@@ -58,10 +58,35 @@ double goalieReachBound(const WorldModel& wm, const Eigen::Vector2d& xy, const A
   return inArea ? p.players.goalieReach_m : p.players.opponentReach_m;
 }
 
+// The goalie's lower-bound times to the path points of one lateral target and to its blocks
+// of points (NaN: not asked yet). Its heights share the points (the same line, distance and
+// step), and those bounds depend on the points alone: each is worked out once for all of them.
+struct GoalieBounds {
+  double distance_m = -1.0;
+  int steps = 0;
+  std::vector<double> point;  // per point k of the visit
+  std::vector<double> block;  // per block, by its first point / kBoundBlock
+
+  void prepare(double distance, int pathSteps) {
+    if (distance == distance_m && pathSteps == steps) return;
+    distance_m = distance;
+    steps = pathSteps;
+    const double unknown = std::numeric_limits<double>::quiet_NaN();
+    point.assign(static_cast<std::size_t>(pathSteps), unknown);
+    block.assign(static_cast<std::size_t>((pathSteps + kBoundBlock - 1) / kBoundBlock), unknown);
+  }
+  template <typename Compute>
+  static double cached(double& slot, Compute&& compute) {
+    if (std::isnan(slot)) slot = compute();
+    return slot;
+  }
+};
+
 // Fills Tg, Tb and dt from the path point where the goalie is soonest relative to the ball.
+// `bounds` holds the goalie's bounds for this lateral target (shared by its heights).
 void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const BallState& shot,
                        const ball::Trajectory& path, double distance_m, ShootTargetTrace& t,
-                       BoundScratch& scratch, const AgentParams& p) {
+                       BoundScratch& scratch, GoalieBounds& bounds, const AgentParams& p) {
   const auto tb = path.timeToCover(distance_m);
   t.Tb_s = tb ? *tb + p.body.kickDelay_s : kNoGoalieTime_s;
   t.Tg_s = kNoGoalieTime_s;
@@ -91,11 +116,14 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
   const auto latestBall = [&](int i) {
     return p.body.kickDelay_s + *tb * (static_cast<double>(i) / steps) + t.Tr_s + kSlack_s;
   };
+  bounds.prepare(distance_m, steps);
   const auto blockBound = [&](int first, int last) {
-    return p.players.reaction_s +
-           playerTimeLowerBoundToSegment(goalie->pos_m, goalie->vel_mps, pointAt(first + 1),
-                                         pointAt(last + 1), maxReach, p.body) -
-           latestBall(last + 1);
+    const double toSegment =
+        GoalieBounds::cached(bounds.block[static_cast<std::size_t>(first / kBoundBlock)], [&] {
+          return playerTimeLowerBoundToSegment(goalie->pos_m, goalie->vel_mps, pointAt(first + 1),
+                                               pointAt(last + 1), maxReach, p.body);
+        });
+    return p.players.reaction_s + toSegment - latestBall(last + 1);
   };
   // Inside a block the ball's time is bounded by the chord between the block's ends (the
   // time is convex in s everywhere, so on every interval), which is far tighter than the
@@ -117,10 +145,11 @@ void timeAgainstGoalie(const WorldModel& wm, const PlayerBelief* goalie, const B
                                               chordSlope_s * (k - chordFrom) + t.Tr_s + kSlack_s;
     // The reach at a point is at most its catch reach inside the catch area, the body's
     // outside (goalieReachAt), whatever the ball's height there.
-    const Eigen::Vector2d xy = pointAt(k + 1);
-    return p.players.reaction_s +
-           playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, reachBound(xy), p.body) -
-           latest;
+    const double toPoint = GoalieBounds::cached(bounds.point[static_cast<std::size_t>(k)], [&] {
+      const Eigen::Vector2d xy = pointAt(k + 1);
+      return playerTimeLowerBound(goalie->pos_m, goalie->vel_mps, xy, reachBound(xy), p.body);
+    });
+    return p.players.reaction_s + toPoint - latest;
   };
   LeastMargin least{t.dt_s};
   const auto visit = [&](int k) {
@@ -309,6 +338,7 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
   const double half = std::max(0.0, wm.field.goalWidth_m / 2 - p.shoot.postMargin_m);
   const PlayerBelief* goalie = findGoalie(wm);
   BoundScratch scratch;
+  std::vector<GoalieBounds> goalieBounds(static_cast<std::size_t>(n));
   std::vector<double> behindTime(static_cast<std::size_t>(n),
                                  std::numeric_limits<double>::quiet_NaN());
   out.targets.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(levels));
@@ -341,7 +371,8 @@ ShootTrace shootToGoal(const WorldModel& wm, const AgentParams& p) {
         const BallState shot =
             launchedBall(wm.ballPos(), dir, t.shot.elevation_rad, p.body.maxKickForce, p);
         if (!path) path.emplace(shot, p.ballModel);
-        timeAgainstGoalie(wm, goalie, shot, *path, t.shot.distance_m, t, scratch, p);
+        timeAgainstGoalie(wm, goalie, shot, *path, t.shot.distance_m, t, scratch,
+                          goalieBounds[static_cast<std::size_t>(i)], p);
       }
       // A ball lifted over a player on the way may still be rising at the goal: over the bar.
       if (t.shot.ok && launched && !underTheBar(wm, t.shot, *path)) {

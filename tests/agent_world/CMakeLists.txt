@@ -39,3 +39,8 @@ scorpius_test(agent_world_trajectory_tests
 scorpius_test(agent_world_power_search_tests
   SOURCES power_search_test.cpp
   DEPS agent)
+
+# The closed-form flight bounds behind canShootToPosition's exact skips, against the model.
+scorpius_test(agent_world_flight_bounds_tests
+  SOURCES flight_bounds_test.cpp
+  DEPS agent)

@@ -98,5 +98,54 @@ TEST(BallTrajectory, PredictPathIsPredictAtEveryStep) {
   }
 }
 
+// The contacts are solved lazily, as far as each question needs: a fresh trajectory asked
+// about its far end first, questions in a random order, and a copy of a half-solved one must
+// all give the full walk's bits (a flight solved from the wrong state, or the rolling
+// remainder taken before the last flight, would not).
+TEST(BallTrajectory, AnswersDoNotDependOnTheOrderOfTheQuestions) {
+  const BallModelParams p;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> speed(0.5, 20.0), elev(0.05, 1.1), t(0.0, 5.0),
+      d(0.0, 25.0);
+  int bounced = 0;
+  for (int k = 0; k < 200; ++k) {
+    BallState s;
+    const double v = speed(rng), e = elev(rng);
+    s.pos_m = {0.5, 1.0, p.restHeight_m};
+    s.vel_mps = {v * std::cos(e), 0.3 * v * std::cos(e), v * std::sin(e)};
+    const double far = t(rng) + 1.0;
+    const ball::Trajectory farFirst(s, p);
+    ASSERT_TRUE(sameState(farFirst.at(far), ball::predict(s, far, p))) << k;
+    const ball::Trajectory byDistance(s, p);
+    const double dist = d(rng);
+    const auto a = byDistance.timeToCover(dist), b = ball::timeToCover(s, dist, p);
+    ASSERT_EQ(a.has_value(), b.has_value()) << k;
+    if (a) {
+      ASSERT_TRUE(sameBits(*a, *b)) << k;
+    }
+    const ball::Trajectory mixed(s, p);
+    (void)mixed.at(0.3 * far);  // solves the first flights only
+    // Copies carry the half-solved state on: one constructed, one assigned over a trajectory
+    // solved farther.
+    const ball::Trajectory copy = mixed;  // NOLINT(performance-unnecessary-copy-initialization)
+    ball::Trajectory assigned(s, p);
+    (void)assigned.at(far);
+    assigned = mixed;
+    for (int q = 0; q < 12; ++q) {
+      const double tq = t(rng), dq = d(rng);
+      ASSERT_TRUE(sameState(mixed.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
+      ASSERT_TRUE(sameState(copy.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
+      ASSERT_TRUE(sameState(assigned.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
+      const auto x = copy.timeToCover(dq), y = ball::timeToCover(s, dq, p);
+      ASSERT_EQ(x.has_value(), y.has_value()) << k << " d " << dq;
+      if (x) {
+        ASSERT_TRUE(sameBits(*x, *y)) << k << " d " << dq;
+      }
+    }
+    bounced += ball::phaseOf(ball::predict(s, far, p), p) != ball::BallPhase::Airborne;
+  }
+  EXPECT_GT(bounced, 50);  // many questions past the last flight, into the roll
+}
+
 }  // namespace
 }  // namespace scorpius

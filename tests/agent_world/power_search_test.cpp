@@ -105,23 +105,30 @@ ShootToPositionTrace formerShot(const WorldModel& wm, const Eigen::Vector2d& tar
 }
 
 struct Tally {
-  int cases = 0, accepted = 0, lifted = 0, blocked = 0;
+  int cases = 0, accepted = 0, lifted = 0, blocked = 0, steep = 0;
 };
 
-// Random passes from a ball near the centre, opponents often right on the line.
-Tally compareOnSeededPasses(const AgentParams& p, unsigned seed, int cases) {
+// Random passes from a ball near the centre, opponents often right on the line; with
+// `atTheBall`, short passes with the opponents within 1.6 m of the ball (the scenes where the
+// search is refused at elevation after elevation, and the maker's skips decide most of them).
+Tally compareOnSeededPasses(const AgentParams& p, unsigned seed, int cases,
+                            bool atTheBall = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   Tally tally;
   for (int c = 0; c < cases; ++c) {
     const Eigen::Vector2d ball{-5.0 + 10.0 * uni(rng), -5.0 + 10.0 * uni(rng)};
     WorldModel wm = scenario(ball - Eigen::Vector2d(0.3, 0.0), ball);
-    const double len = 1.0 + 19.0 * uni(rng), ang = 2.0 * kPi * uni(rng);
+    const double len = atTheBall ? 1.5 + 11.0 * uni(rng) : 1.0 + 19.0 * uni(rng);
+    const double ang = 2.0 * kPi * uni(rng);
     const Eigen::Vector2d u{std::cos(ang), std::sin(ang)};
     const Eigen::Vector2d target = ball + len * u;
-    const int onLine = static_cast<int>(3.0 * uni(rng));
+    const int onLine =
+        atTheBall ? 1 + static_cast<int>(2.0 * uni(rng)) : static_cast<int>(3.0 * uni(rng));
     for (int k = 0; k < onLine; ++k) {
-      const double along = len * (0.1 + 0.8 * uni(rng)), off = 0.6 * (uni(rng) - 0.5);
+      const double along =
+          atTheBall ? std::min(0.4 + 1.2 * uni(rng), 0.9 * len) : len * (0.1 + 0.8 * uni(rng));
+      const double off = 0.6 * (uni(rng) - 0.5);
       addOpponent(wm, k + 1, ball + along * u + off * Eigen::Vector2d(-u.y(), u.x()));
     }
     addOpponent(wm, 9, ball + Eigen::Vector2d(8.0 * uni(rng) - 4.0, 8.0 * uni(rng) - 4.0));
@@ -140,6 +147,7 @@ Tally compareOnSeededPasses(const AgentParams& p, unsigned seed, int cases) {
     tally.accepted += want.ok ? 1 : 0;
     tally.lifted += want.ok && want.elevation_rad > 0.0 ? 1 : 0;
     tally.blocked += want.minElevation_rad > 0.0 ? 1 : 0;
+    tally.steep += want.minElevation_rad >= 20.0 * kDeg - 1e-9 ? 1 : 0;
   }
   return tally;
 }
@@ -152,6 +160,20 @@ TEST(PowerSearch, GivesTheFormerBisectionsVerdictBitForBit) {
   EXPECT_GT(t.blocked, 60);
   EXPECT_GT(t.accepted, t.lifted);
   EXPECT_LT(t.accepted, t.cases);
+}
+
+// An opponent at the ball: every elevation below the one that clears him has its own
+// search refused by the blocker (in the ball's first flight or after its first bounce). The
+// maker skips most of them on the flight bounds; the verdicts must stay the search's.
+TEST(PowerSearch, OpponentAtTheBallGivesTheFormerVerdictBitForBit) {
+  const Tally t = compareOnSeededPasses(AgentParams{}, 14, 300, true);
+  EXPECT_GT(t.steep, 60);  // four or more elevations refused before the first that clears
+  EXPECT_GT(t.lifted, 60);
+  EXPECT_LT(t.accepted, t.cases);
+  AgentParams p;
+  p.body.maxKickDegree_rad = 60.0 * kDeg;
+  p.players.maxInterceptHeight_m = 0.8;
+  compareOnSeededPasses(p, 15, 150, true);
 }
 
 TEST(PowerSearch, MatchesWithOtherKickScalesAndLimits) {
