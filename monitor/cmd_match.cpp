@@ -197,8 +197,10 @@ int runMatch(const MatchArgs& args) {
   EmbeddedMatch& m = **match;
   OverlayInputs inputs;
   inputs.traces = [&m](const Frame&) {
-    std::vector<DecisionTrace> all(m.traces(Side::Left).begin(), m.traces(Side::Left).end());
-    all.insert(all.end(), m.traces(Side::Right).begin(), m.traces(Side::Right).end());
+    TraceRefs all;
+    for (const Side side : {Side::Left, Side::Right}) {
+      for (const DecisionTrace& t : m.traces(side)) all.push_back(&t);
+    }
     return all;
   };
   const OverlayBuilder overlays = makeOverlayBuilder(std::move(overlaySetup).value(), inputs);

@@ -64,7 +64,7 @@ OverlayBuilder liveOverlays(OverlaySetup setup, LiveOverlayFeeds& feeds) {
         for (DecisionTrace& t : *got) feeds.timeline.add(std::move(t));
       }
       feeds.timeline.forgetBefore(f.game.time_s - 5.0);
-      return feeds.timeline.at(f.game.time_s);
+      return feeds.timeline.latestAt(f.game.time_s);
     };
   }
   if (feeds.roboviz) {

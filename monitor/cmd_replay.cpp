@@ -36,7 +36,7 @@ Result<OverlayBuilder> replayOverlays(const ReplayArgs& args, const RenderRunOpt
   auto timeline = std::make_shared<TraceTimeline>();
   for (DecisionTrace& t : *traces) timeline->add(std::move(t));
   OverlayInputs inputs;
-  inputs.traces = [timeline](const Frame& f) { return timeline->at(f.game.time_s); };
+  inputs.traces = [timeline](const Frame& f) { return timeline->latestAt(f.game.time_s); };
   return makeOverlayBuilder(std::move(setup).value(), inputs);
 }
 

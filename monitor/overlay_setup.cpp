@@ -39,11 +39,11 @@ Result<OverlaySetup> toOverlaySetup(const OverlayCliArgs& args, int width, int h
 OverlayBuilder makeOverlayBuilder(OverlaySetup setup, OverlayInputs inputs) {
   return [setup = std::move(setup), inputs = std::move(inputs)](const Frame& frame,
                                                                 render::DrawList& out) {
-    const std::vector<DecisionTrace> traces =
-        inputs.traces ? inputs.traces(frame) : std::vector<DecisionTrace>{};
+    const TraceRefs traces = inputs.traces ? inputs.traces(frame) : TraceRefs{};
     const overlays::RoboVizScene roboviz =
         inputs.roboviz ? inputs.roboviz() : overlays::RoboVizScene{};
-    out = overlays::buildOverlays(frame, traces, roboviz, setup.options, setup.theme);
+    out = overlays::buildOverlays(frame, std::span<const DecisionTrace* const>(traces), roboviz,
+                                  setup.options, setup.theme);
   };
 }
 

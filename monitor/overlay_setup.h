@@ -31,8 +31,12 @@ struct OverlaySetup {
 Result<OverlaySetup> toOverlaySetup(const OverlayCliArgs& args, int width, int height);
 
 // Where a frame's overlay inputs come from; either may be empty (nothing of that kind).
+// The traces to draw on a frame, as pointers into storage the provider keeps until its next
+// call (a timeline, a match's own traces): drawing every frame copies none of them.
+using TraceRefs = std::vector<const DecisionTrace*>;
+
 struct OverlayInputs {
-  std::function<std::vector<DecisionTrace>(const Frame&)> traces;
+  std::function<TraceRefs(const Frame&)> traces;
   std::function<overlays::RoboVizScene()> roboviz;
 };
 

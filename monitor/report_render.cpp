@@ -31,7 +31,11 @@ Result<std::unique_ptr<ReportRenderer>> ReportRenderer::create(const ReportRende
   r->options_ = run->render;
   OverlayInputs inputs;
   inputs.traces = [self = r.get()](const Frame&) {
-    return self->current_ != nullptr ? *self->current_ : std::vector<DecisionTrace>{};
+    TraceRefs refs;
+    if (self->current_ != nullptr) {
+      for (const DecisionTrace& t : *self->current_) refs.push_back(&t);
+    }
+    return refs;
   };
   r->overlays_ = makeOverlayBuilder(std::move(setup).value(), inputs);
   return r;

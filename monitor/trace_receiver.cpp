@@ -58,13 +58,19 @@ void TraceTimeline::add(DecisionTrace trace) {
 
 std::vector<DecisionTrace> TraceTimeline::at(double time_s) const {
   std::vector<DecisionTrace> out;
+  for (const DecisionTrace* t : latestAt(time_s)) out.push_back(*t);
+  return out;
+}
+
+std::vector<const DecisionTrace*> TraceTimeline::latestAt(double time_s) const {
+  std::vector<const DecisionTrace*> out;
   for (const auto& [key, list] : byPlayer_) {
     const auto after =
         std::upper_bound(list.begin(), list.end(), time_s,
                          [](double t, const DecisionTrace& d) { return t < d.time_s; });
     if (after == list.begin()) continue;
     const DecisionTrace& latest = *(after - 1);
-    if (time_s - latest.time_s <= maxAge_s_) out.push_back(latest);
+    if (time_s - latest.time_s <= maxAge_s_) out.push_back(&latest);
   }
   return out;
 }

@@ -55,6 +55,8 @@ class TraceTimeline {
   explicit TraceTimeline(double maxAge_s = 0.5) : maxAge_s_(maxAge_s) {}
   void add(DecisionTrace trace);
   [[nodiscard]] std::vector<DecisionTrace> at(double time_s) const;
+  // The same traces in place: valid until the next add() or forgetBefore().
+  [[nodiscard]] std::vector<const DecisionTrace*> latestAt(double time_s) const;
   // Drops traces older than time_s - keep_s (a live monitor keeps memory bounded).
   void forgetBefore(double time_s);
   [[nodiscard]] std::size_t size() const;

@@ -26,12 +26,21 @@ bool passesFilters(const DecisionTrace& t, const OverlayOptions& o) {
 render::DrawList buildOverlays(const Frame& frame, std::span<const DecisionTrace> traces,
                                const RoboVizScene& roboviz, const OverlayOptions& options,
                                const Theme& theme) {
+  detail::Traces all;
+  all.reserve(traces.size());
+  for (const DecisionTrace& t : traces) all.push_back(&t);
+  return buildOverlays(frame, std::span<const DecisionTrace* const>(all), roboviz, options, theme);
+}
+
+render::DrawList buildOverlays(const Frame& frame, std::span<const DecisionTrace* const> traces,
+                               const RoboVizScene& roboviz, const OverlayOptions& options,
+                               const Theme& theme) {
   render::DrawList out;
   const double scale = std::max(1, options.viewportHeight) / detail::kReferenceHeight_px;
   const detail::OverlayContext ctx{frame, options, theme, out, scale};
   detail::Traces selected;
-  for (const DecisionTrace& t : traces) {
-    if (passesFilters(t, options)) selected.push_back(&t);
+  for (const DecisionTrace* t : traces) {
+    if (passesFilters(*t, options)) selected.push_back(t);
   }
   const LayerSet& on = options.layers;
   if (on.has(Layer::Areas)) detail::drawAreas(ctx, selected);

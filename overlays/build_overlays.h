@@ -39,5 +39,10 @@ struct OverlayOptions {
 render::DrawList buildOverlays(const Frame& frame, std::span<const DecisionTrace> traces,
                                const RoboVizScene& roboviz, const OverlayOptions& options,
                                const Theme& theme);
+// The same for traces that live elsewhere (a timeline, a running match): a monitor drawing
+// every frame need not copy 22 traces, with all their lists, to draw them.
+render::DrawList buildOverlays(const Frame& frame, std::span<const DecisionTrace* const> traces,
+                               const RoboVizScene& roboviz, const OverlayOptions& options,
+                               const Theme& theme);
 
 }  // namespace scorpius::overlays
