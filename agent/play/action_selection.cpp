@@ -38,12 +38,6 @@ Verdict checkShoot(const SelectionInputs& in) {
   return {false, "no target with dt > 0: " + std::string(refusalName(firstRefusal(s)))};
 }
 
-Verdict checkShootPastKeeper(const SelectionInputs& in) {
-  if (!in.attackEnabled) return {false, "attacking shots switched off"};
-  if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};
-  return {in.keeperShot, std::string(in.keeperShotReason)};
-}
-
 Verdict checkPassToShooter(const SelectionInputs& in) {
   if (!in.attackEnabled) return {false, "attacking passes switched off"};
   const PassTrace& p = in.phase1.pass;

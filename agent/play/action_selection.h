@@ -1,7 +1,6 @@
 #pragma once
 // Phase 2 action selection (paper §IV, Fig. 10) as two ordered lists of named, pure checks
-// (style-by-example.md §7.4). With the ball: Shoot if a goal target has dt > 0, else
-// ShootPastKeeper (full team: a target their keeper's real play misses, keeper_shot.h), else Pass
+// (style-by-example.md §7.4). With the ball: Shoot if a goal target has dt > 0, else Pass
 // (PassToShooter first for the full team: a receiver who will have a shot, attack_play.h;
 // then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
 // dribble DM found the cone safe, else ShootAnyway (full team, near their goal), else Clear.
@@ -50,8 +49,6 @@ struct SelectionInputs {
   std::string_view shotPassReason{};
   bool hasRunSpot = false;     // an attacker's finishing spot applies (attack_play.h)
   int blockedShotTarget = -1;  // GoodToGoal: the keeper's slowest target (ShootAnyway)
-  bool keeperShot = false;     // a target clears their keeper's real play (keeper_shot.h)
-  std::string_view keeperShotReason{};
 };
 
 struct Verdict {
@@ -66,7 +63,6 @@ struct Check {
 };
 
 Verdict checkShoot(const SelectionInputs& in);
-Verdict checkShootPastKeeper(const SelectionInputs& in);
 Verdict checkPassToShooter(const SelectionInputs& in);
 Verdict checkPass(const SelectionInputs& in);
 Verdict checkDribble(const SelectionInputs& in);
@@ -78,9 +74,8 @@ Verdict checkMark(const SelectionInputs& in);
 Verdict checkPosition(const SelectionInputs& in);
 
 // Fig. 10, in priority order.
-inline constexpr std::array<Check, 7> kWithBall{{
+inline constexpr std::array<Check, 6> kWithBall{{
     {"Shoot", PlayAction::Shoot, &checkShoot},
-    {"ShootPastKeeper", PlayAction::Shoot, &checkShootPastKeeper},
     {"PassToShooter", PlayAction::Pass, &checkPassToShooter},
     {"Pass", PlayAction::Pass, &checkPass},
     {"Dribble", PlayAction::Dribble, &checkDribble},

@@ -12,7 +12,6 @@
 #include "agent/decide/shoot_to_goal.h"
 #include "agent/play/attack_play.h"
 #include "agent/play/goalie.h"
-#include "agent/play/keeper_shot.h"
 #include "agent/play/set_play.h"
 #include "agent/skills/ball_skills.h"
 #include "agent/skills/basic_skills.h"
@@ -243,13 +242,11 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   Phase1Result r;  // only the decision makers the selection can consult this cycle
   ShotPass shotPass;
   int blockedShot = -1;
-  KeeperShot keeperShot;
   if (hasBall) {
     r.shoot = shootToGoal(wm, p);
     r.pass = evaluatePasses(wm, inputs.choosePass, p);
     if (switches_.dribble) r.dribble = canDribble(wm, inputs.dribbleDirection_rad, p);
     if (switches_.strategy && !r.shoot.ok) {
-      keeperShot = findKeeperShot(wm, p, KeeperShotParams{});
       shotPass = findShotPass(wm, r.pass, p, assets_.params.attack);
       if (strategyFromValue(s.strategyValue) == Strategy::GoodToGoal) {
         blockedShot = blockedShotTarget(wm, r.shoot, assets_.params.attack);
@@ -269,9 +266,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            shotPass.candidate,
                            shotPass.reason,
                            s.runSpot.has_value(),
-                           blockedShot,
-                           keeperShot.ok,
-                           keeperShot.reason};
+                           blockedShot};
   // The checks go straight into the trace (nothing else writes trace.checks on this path).
   const std::size_t firstCheck = trace.checks.size();
   Selection sel = selectAction(in, trace.checks);
@@ -287,10 +282,6 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   }
   trace.action = playActionName(sel.action);
   trace.reason = std::move(sel.reason);
-  if (lastCheck == "ShootPastKeeper") {
-    kickWith(wm, sel.action, r, a, trace, keeperShotOrder(keeperShot, p));
-    return;
-  }
   if (isKick(sel.action)) {
     kickWith(wm, sel.action, r, a, trace);
     return;
@@ -329,11 +320,12 @@ void PlayerBrain::playGoalie(const WorldModel& wm, const Situation& s, bool mayP
 }
 
 void PlayerBrain::kickWith(const WorldModel& wm, PlayAction action, const Phase1Result& r,
-                           Action& a, DecisionTrace& trace, std::optional<KickToOrder> order) {
+                           Action& a, DecisionTrace& trace) {
   const AgentParams& p = assets_.params;
-  if (!order && action == PlayAction::Shoot) order = shootOrder(wm, r.shoot, p);
-  if (!order && action == PlayAction::Pass) order = passOrder(r.pass);
-  if (!order && action == PlayAction::Dribble) order = dribbleOrder(wm, dribbleDirection(wm), p);
+  std::optional<KickToOrder> order;
+  if (action == PlayAction::Shoot) order = shootOrder(wm, r.shoot, p);
+  if (action == PlayAction::Pass) order = passOrder(r.pass);
+  if (action == PlayAction::Dribble) order = dribbleOrder(wm, dribbleDirection(wm), p);
   if (!order) order = clearOrder(wm, p);
   if (!kicking_ || kick_.state() == KickToSkill::State::Done) kick_.reset();
   kick_.run(wm, *order, p, a, trace.skills);

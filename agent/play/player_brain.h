@@ -57,9 +57,8 @@ class PlayerBrain {
                  DecisionTrace& trace);
   void playGoalie(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
                   DecisionTrace& trace);
-  // `order`: a kick already worked out (ShootPastKeeper); else the action's own order.
   void kickWith(const WorldModel& wm, PlayAction action, const Phase1Result& r, Action& a,
-                DecisionTrace& trace, std::optional<KickToOrder> order = std::nullopt);
+                DecisionTrace& trace);
   void goTo(const WorldModel& wm, const Eigen::Vector2d& target, std::string_view skill, Action& a,
             DecisionTrace& trace) const;
 

@@ -5,7 +5,6 @@ scorpius_test(agent_team_tests
   SOURCES
     action_selection_test.cpp
     attack_play_test.cpp
-    keeper_shot_test.cpp
     match_test.cpp
     trace_reuse_test.cpp
   DEPS agent sim)

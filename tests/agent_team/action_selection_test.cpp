@@ -64,14 +64,14 @@ TEST(ActionSelection, AnIndirectRestartIsPassedNeverShotOrDribbled) {
   const Selected r = select(wm, true, true, true);
   ASSERT_TRUE(r.phase1.shoot.ok);  // the shot itself would be free
   EXPECT_EQ(r.selection.action, PlayAction::Pass);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass+"}));
   EXPECT_NE(r.checks[0].reason.find("indirect"), std::string::npos) << r.checks[0].reason;
 
   const Selected alone = select(onTheBall({0.0, 0.0}, {0.3, 0.0}), true, true, true);
   ASSERT_TRUE(alone.phase1.dribble.ok);
   EXPECT_EQ(alone.selection.action, PlayAction::Clear);
-  EXPECT_EQ(names(alone.checks), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass-",
-                                        "Dribble-", "ShootAnyway-", "Clear+"}));
+  EXPECT_EQ(names(alone.checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
 }
 
 TEST(ActionSelection, BlockedShotFallsToAFreePass) {
@@ -84,7 +84,7 @@ TEST(ActionSelection, BlockedShotFallsToAFreePass) {
   ASSERT_FALSE(r.phase1.shoot.ok);
   ASSERT_GE(r.phase1.pass.chosen, 0);
   EXPECT_EQ(r.selection.action, PlayAction::Pass);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass+"}));
   EXPECT_NE(r.checks[0].reason.find("GoalieFaster"), std::string::npos) << r.checks[0].reason;
 }
 
@@ -95,8 +95,7 @@ TEST(ActionSelection, NoShotNoPassDribblesIntoFreeSpace) {
   ASSERT_FALSE(r.phase1.shoot.ok);
   ASSERT_TRUE(r.phase1.dribble.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Dribble);
-  EXPECT_EQ(names(r.checks),
-            (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass-", "Dribble+"}));
+  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble+"}));
 }
 
 TEST(ActionSelection, HemmedInClears) {
@@ -109,8 +108,8 @@ TEST(ActionSelection, HemmedInClears) {
   const Selected r = select(wm, true);
   EXPECT_EQ(r.phase1.dribble.refusal, Refusal::OpponentInCone);
   EXPECT_EQ(r.selection.action, PlayAction::Clear);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass-",
-                                    "Dribble-", "ShootAnyway-", "Clear+"}));
+  EXPECT_EQ(names(r.checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
 }
 
 TEST(ActionSelection, WithoutTheBallNearestIntercepts) {

@@ -94,17 +94,17 @@ TEST(AttackPlay, PassToShooterGoesBeforeTheSafestPassOnlyWhenSwitchedOn) {
   ASSERT_FALSE(r.shoot.ok);  // the keeper on his near post stops every direct shot
   std::vector<CheckTrace> off;
   (void)selectAction(si, off);
-  ASSERT_GE(off.size(), 3u);
-  EXPECT_EQ(off[2].name, "PassToShooter");
-  EXPECT_FALSE(off[2].applies);
-  EXPECT_NE(off[2].reason.find("switched off"), std::string::npos);
+  ASSERT_GE(off.size(), 2u);
+  EXPECT_EQ(off[1].name, "PassToShooter");
+  EXPECT_FALSE(off[1].applies);
+  EXPECT_NE(off[1].reason.find("switched off"), std::string::npos);
   si.attackEnabled = true;
   std::vector<CheckTrace> on;
   const Selection sel = selectAction(si, on);
   ASSERT_FALSE(r.pass.candidates.empty());
   EXPECT_EQ(sel.action, PlayAction::Pass);
-  EXPECT_EQ(names(on), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter+"}));
-  EXPECT_EQ(on[2].reason, "to #10, his shot dt 0.40 s");
+  EXPECT_EQ(names(on), (Names{"Shoot-", "PassToShooter+"}));
+  EXPECT_EQ(on[1].reason, "to #10, his shot dt 0.40 s");
 }
 
 TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
@@ -141,8 +141,8 @@ TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   si.blockedShotTarget = best;
   std::vector<CheckTrace> checks;
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Shoot);
-  EXPECT_EQ(names(checks), (Names{"Shoot-", "ShootPastKeeper-", "PassToShooter-", "Pass-",
-                                  "Dribble-", "ShootAnyway+"}));
+  EXPECT_EQ(names(checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway+"}));
   EXPECT_NE(checks.back().reason.find("keeper slowest"), std::string::npos);
 }
 
