@@ -1,6 +1,7 @@
 #pragma once
 // The embedded match: our server and both teams in one process, no socket. The teams talk to the
-// server through in-process AgentPorts in the agent protocol's exact text, and the match writes
+// server through in-process AgentPorts in the agent protocol's messages, handed across as their
+// wire images (protocol/wire_image.h: exactly what their text would read as), and the match writes
 // the same monitor stream (RSG/RDS) a real server writes, so rendering it goes through the same
 // decoder as a live server or a log (DESIGN.md section 1).
 

@@ -1,47 +1,14 @@
 // appendPercept: the server-side writer of perceptor messages (agent_perceptors.h). The layout
 // copies rcssserver3d 0.7.3 byte for byte (fixtures/rcssserver3d-sphereagent-sample.txt).
 
-#include <algorithm>
 #include <charconv>
-#include <cmath>
-#include <cstdint>
-#include <cstdio>
 #include <string_view>
 
 #include "protocol/agent_perceptors.h"
+#include "protocol/fixed_number.h"
 
 namespace scorpius::protocol {
 namespace {
-
-// printf("%.2f") without printf: perceptor text is the embedded server's hottest path. Values
-// near a rounding tie, huge or non-finite go to snprintf, so the output is always identical.
-// Writes at `at` (room for kFixedMax bytes) and returns the end: the callers gather a whole
-// (pol d h v) in one buffer, so the string grows once per polar instead of once per byte.
-constexpr std::size_t kFixedMax = 320;  // "%.2f" of the largest double is 313 characters
-char* writeFixed(char* at, double v) {
-  const double scaled = v * 100.0;
-  const double rounded = std::nearbyint(scaled);
-  if (!std::isfinite(v) || std::abs(scaled) > 1e15 ||
-      std::abs(std::abs(scaled - rounded) - 0.5) < 1e-6) {
-    const int n = std::snprintf(at, kFixedMax, "%.2f", v);
-    return at + std::min(static_cast<std::size_t>(n), kFixedMax - 1);
-  }
-  if (std::signbit(v)) *at++ = '-';
-  const auto cents = static_cast<std::uint64_t>(std::abs(rounded));
-  char digits[24];
-  int n = 0;
-  std::uint64_t w = cents / 100;
-  const std::uint64_t frac = cents % 100;
-  do {
-    digits[n++] = static_cast<char>('0' + w % 10);
-    w /= 10;
-  } while (w > 0);
-  while (n > 0) *at++ = digits[--n];
-  *at++ = '.';
-  *at++ = static_cast<char>('0' + frac / 10);
-  *at++ = static_cast<char>('0' + frac % 10);
-  return at;
-}
 
 void appendFixed(std::string& out, double v) {
   char buf[kFixedMax];

@@ -7,7 +7,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "protocol/agent_effectors.h"
+#include "protocol/agent_perceptors.h"
 #include "soccer/result.h"
 
 namespace scorpius::protocol {
@@ -26,6 +29,14 @@ class AgentPort {
 
   // Closes this side; the server drops the agent at its next cycle.
   virtual void close() = 0;
+
+  // The same two as messages rather than text: what send(writeEffectors(commands)) sends and
+  // what parsePercept(receive(...)) reads, bit for bit. These defaults are exactly that; a port
+  // whose other end is in this process hands the messages across without the text
+  // (wire_image.h), which is the same match at a third of the cost.
+  virtual Status sendEffectors(std::vector<Effector> commands);
+  virtual Result<std::optional<Percept>> receivePercept(std::chrono::milliseconds timeout,
+                                                        std::string_view source);
 };
 
 }  // namespace scorpius::protocol

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "protocol/wire_image.h"
+
 namespace scorpius::sim {
 
 void Doorbell::ring() {
@@ -29,13 +31,27 @@ std::uint64_t Doorbell::count() {
   return count_;
 }
 
+bool AgentConnection::deliverPercept(const protocol::Percept& percept, std::string& scratch) {
+  scratch.clear();
+  protocol::appendPercept(scratch, percept);
+  return deliver(scratch);
+}
+
 namespace {
+
+// One perceptor message on its way to an in-process agent: text, or the server's percept.
+struct ToAgent {
+  std::string text;
+  protocol::Percept percept;
+  bool typed = false;
+};
 
 // The queues shared by both ends of an in-process connection.
 struct Channel {
   std::mutex mutex;
   std::condition_variable toAgentReady;
-  std::deque<std::string> toServer, toAgent;
+  std::deque<ArrivedMessage> toServer;
+  std::deque<ToAgent> toAgent;
   bool agentClosed = false, serverClosed = false;
   std::string reason;
   std::shared_ptr<Doorbell> doorbell;
@@ -48,31 +64,37 @@ class InProcessPort final : public protocol::AgentPort {
   ~InProcessPort() override { close(); }
 
   Status send(std::string_view effectors) override {
-    {
-      std::lock_guard lock(c_->mutex);
-      if (c_->serverClosed)
-        return Error{"in-process agent port: closed by the server: " + c_->reason};
-      if (c_->agentClosed) return Error{"in-process agent port: closed"};
-      c_->toServer.emplace_back(effectors);
-    }
-    c_->doorbell->ring();
-    return Ok{};
+    return push(ArrivedMessage{std::string(effectors), {}, false});
+  }
+  // The commands go across as they are; the server takes their wire image (wire_image.h).
+  Status sendEffectors(std::vector<protocol::Effector> commands) override {
+    return push(ArrivedMessage{{}, std::move(commands), true});
   }
 
   Result<std::optional<std::string>> receive(std::chrono::milliseconds timeout) override {
-    std::unique_lock lock(c_->mutex);
-    if (timeout.count() > 0) {  // a zero timeout only looks: no futex call
-      c_->toAgentReady.wait_for(lock, timeout,
-                                [&] { return !c_->toAgent.empty() || c_->serverClosed; });
+    auto got = pop(timeout);
+    if (!got) return got.error();
+    if (!got.value()) return std::optional<std::string>();
+    ToAgent& m = *got.value();
+    return std::optional<std::string>(m.typed ? protocol::writePercept(m.percept)
+                                              : std::move(m.text));
+  }
+
+  // A percept the server handed across is read as its text would be: its wire image, or the
+  // text itself for the rare percept without one.
+  Result<std::optional<protocol::Percept>> receivePercept(std::chrono::milliseconds timeout,
+                                                          std::string_view source) override {
+    auto got = pop(timeout);
+    if (!got) return got.error();
+    if (!got.value()) return std::optional<protocol::Percept>();
+    ToAgent& m = *got.value();
+    if (m.typed && protocol::toWireImage(m.percept)) {
+      return std::optional<protocol::Percept>(std::move(m.percept));
     }
-    if (!c_->toAgent.empty()) {
-      std::string m = std::move(c_->toAgent.front());
-      c_->toAgent.pop_front();
-      return std::optional<std::string>(std::move(m));
-    }
-    if (c_->serverClosed)
-      return Error{"in-process agent port: closed by the server: " + c_->reason};
-    return std::optional<std::string>();
+    auto parsed =
+        protocol::parsePercept(m.typed ? protocol::writePercept(m.percept) : m.text, source);
+    if (!parsed) return parsed.error();
+    return std::optional<protocol::Percept>(std::move(parsed.value()));
   }
 
   void close() override {
@@ -84,6 +106,35 @@ class InProcessPort final : public protocol::AgentPort {
   }
 
  private:
+  Status push(ArrivedMessage m) {
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->serverClosed)
+        return Error{"in-process agent port: closed by the server: " + c_->reason};
+      if (c_->agentClosed) return Error{"in-process agent port: closed"};
+      c_->toServer.push_back(std::move(m));
+    }
+    c_->doorbell->ring();
+    return Ok{};
+  }
+
+  // The next message for the agent (nullopt when none came in time), or the close reason.
+  Result<std::optional<ToAgent>> pop(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(c_->mutex);
+    if (timeout.count() > 0) {  // a zero timeout only looks: no futex call
+      c_->toAgentReady.wait_for(lock, timeout,
+                                [&] { return !c_->toAgent.empty() || c_->serverClosed; });
+    }
+    if (!c_->toAgent.empty()) {
+      ToAgent m = std::move(c_->toAgent.front());
+      c_->toAgent.pop_front();
+      return std::optional<ToAgent>(std::move(m));
+    }
+    if (c_->serverClosed)
+      return Error{"in-process agent port: closed by the server: " + c_->reason};
+    return std::optional<ToAgent>();
+  }
+
   std::shared_ptr<Channel> c_;
 };
 
@@ -92,7 +143,7 @@ class InProcessConnection final : public AgentConnection {
   InProcessConnection(std::shared_ptr<Channel> c, int id) : c_(std::move(c)), id_(id) {}
   ~InProcessConnection() override { close("server shut down"); }
 
-  bool poll(std::deque<std::string>& inbox) override {
+  bool poll(std::deque<ArrivedMessage>& inbox) override {
     std::lock_guard lock(c_->mutex);
     while (!c_->toServer.empty()) {
       inbox.push_back(std::move(c_->toServer.front()));
@@ -101,14 +152,10 @@ class InProcessConnection final : public AgentConnection {
     if (c_->agentClosed) closeReason_ = "the agent closed its port";
     return !c_->agentClosed && !c_->serverClosed;
   }
-  bool deliver(const std::string& message) override {
-    {
-      std::lock_guard lock(c_->mutex);
-      if (c_->agentClosed || c_->serverClosed) return false;
-      c_->toAgent.push_back(message);
-    }
-    c_->toAgentReady.notify_all();
-    return true;
+  bool deliver(const std::string& message) override { return push(ToAgent{message, {}, false}); }
+  // The percept itself, copied: the server reuses its storage next cycle.
+  bool deliverPercept(const protocol::Percept& percept, std::string&) override {
+    return push(ToAgent{{}, percept, true});
   }
   void close(const std::string& reason) override {
     {
@@ -123,6 +170,16 @@ class InProcessConnection final : public AgentConnection {
   std::string describe() const override { return "in-process #" + std::to_string(id_); }
 
  private:
+  bool push(ToAgent m) {
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->agentClosed || c_->serverClosed) return false;
+      c_->toAgent.push_back(std::move(m));
+    }
+    c_->toAgentReady.notify_all();
+    return true;
+  }
+
   std::shared_ptr<Channel> c_;
   int id_;
 };
@@ -133,7 +190,7 @@ class TcpConnection final : public AgentConnection {
       : fd_(fd), peer_(std::move(peer)), frames_(maxBytes, "tcp " + peer_) {}
   ~TcpConnection() override { close("server shut down"); }
 
-  bool poll(std::deque<std::string>& inbox) override {
+  bool poll(std::deque<ArrivedMessage>& inbox) override {
     if (fd_ < 0) return false;
     char buf[16384];
     // A flooding peer could keep the socket readable forever: read at most this much per poll
@@ -160,7 +217,7 @@ class TcpConnection final : public AgentConnection {
       return false;
     }
     std::string payload;
-    while (frames_.pop(payload)) inbox.push_back(std::move(payload));
+    while (frames_.pop(payload)) inbox.push_back({std::move(payload), {}, false});
     return flush();
   }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "protocol/agent_effectors.h"
+#include "protocol/agent_perceptors.h"
 #include "protocol/agent_port.h"
 #include "protocol/framing.h"
 
@@ -30,14 +32,25 @@ class Doorbell {
   std::uint64_t count_ = 0;
 };
 
+// One effector message as it arrived: its text, or from an in-process agent that sent
+// messages rather than text (AgentPort::sendEffectors) the commands themselves.
+struct ArrivedMessage {
+  std::string text;
+  std::vector<protocol::Effector> commands;
+  bool typed = false;  // `commands` holds the message, `text` is empty
+};
+
 class AgentConnection {
  public:
   virtual ~AgentConnection() = default;
   // Moves every whole message that arrived into `inbox`. False once the peer has gone or the
   // stream broke (the reason is in closeReason()).
-  virtual bool poll(std::deque<std::string>& inbox) = 0;
+  virtual bool poll(std::deque<ArrivedMessage>& inbox) = 0;
   // Queues one perceptor message; false when the connection is gone.
   virtual bool deliver(const std::string& message) = 0;
+  // Queues one percept: by default its text (written into `scratch`, which the caller keeps
+  // between calls); an in-process connection hands the percept itself to the agent's port.
+  virtual bool deliverPercept(const protocol::Percept& percept, std::string& scratch);
   virtual void close(const std::string& reason) = 0;
   [[nodiscard]] virtual std::string describe() const = 0;  // "in-process #3", "tcp 127.0.0.1:5123"
   [[nodiscard]] virtual int socket() const { return -1; }  // for poll(2); -1 when in-process

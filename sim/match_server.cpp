@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "protocol/sexpr_reader.h"
+#include "protocol/wire_image.h"
 
 namespace scorpius::sim {
 namespace {
@@ -142,10 +143,28 @@ void MatchServer::parseArrived(Peer& peer) {
     return;
   }
   while (peer.alive && !peer.raw.empty()) {
-    std::string message = std::move(peer.raw.front());
+    ArrivedMessage message = std::move(peer.raw.front());
     peer.raw.pop_front();
-    if (!parseOne(peer, message)) return;
+    const bool kept =
+        message.typed ? takeTyped(peer, message.commands) : parseOne(peer, message.text);
+    if (!kept) return;
   }
+}
+
+// An in-process agent's commands, taken as parseOne would read their text: their wire image
+// where the text would pass the syntax and size checks and the reader, else the text itself.
+bool MatchServer::takeTyped(Peer& peer, std::vector<protocol::Effector>& commands) {
+  // The text nests one level: any depth limit of at least 1 lets it through.
+  if (config_.maxNestingDepth < 1 ||
+      !protocol::toWireImage(commands, static_cast<std::size_t>(params_.maxMessageBytes))) {
+    return parseOne(peer, protocol::writeEffectors(commands));
+  }
+  Parsed p{std::move(commands), false};
+  p.syn = std::any_of(p.effectors.begin(), p.effectors.end(), [](const protocol::Effector& e) {
+    return std::holds_alternative<protocol::SynCommand>(e);
+  });
+  peer.inbox.push_back(std::move(p));
+  return true;
 }
 
 // False when the agent was dropped for this message.
@@ -212,9 +231,7 @@ void MatchServer::deliver(const StepEvents& events) {
   for (const auto& ap : events.percepts) {
     Peer* peer = ap.agent < bySlot.size() ? bySlot[ap.agent] : nullptr;
     if (!peer) continue;
-    scratch_.clear();
-    protocol::appendPercept(scratch_, ap.percept);
-    if (!peer->conn->deliver(scratch_)) drop(*peer, peer->conn->closeReason());
+    if (!peer->conn->deliverPercept(ap.percept, scratch_)) drop(*peer, peer->conn->closeReason());
   }
 }
 

@@ -66,7 +66,7 @@ class MatchServer {
   struct Peer {
     std::unique_ptr<AgentConnection> conn;
     AgentSlot slot = 0;
-    std::deque<std::string> raw;  // arrived, not yet parsed
+    std::deque<ArrivedMessage> raw;  // arrived, not yet parsed
     std::deque<Parsed> inbox;
     int missedSyncs = 0;
     bool alive = true;
@@ -80,6 +80,7 @@ class MatchServer {
   std::vector<AgentCommand> takeCommands();
   void parseArrived(Peer& peer);
   bool parseOne(Peer& peer, const std::string& message);
+  bool takeTyped(Peer& peer, std::vector<protocol::Effector>& commands);
   void takeMessages(Peer& peer, AgentCommand& out);
   void drop(Peer& peer, const std::string& why);
   void deliver(const StepEvents& events);

@@ -27,12 +27,10 @@ Status AgentConnection::start() {
 }
 
 Result<std::optional<Polled>> AgentConnection::poll(std::chrono::milliseconds timeout) {
-  auto got = port_.receive(timeout);
+  auto got = port_.receivePercept(timeout, perceptSource_);
   if (!got) return got.error();
   if (!got.value()) return std::optional<Polled>{};
-  auto parsed = protocol::parsePercept(*got.value(), perceptSource_);
-  if (!parsed) return parsed.error();
-  Polled out{std::move(parsed.value()), false};
+  Polled out{std::move(*got.value()), false};
   if (const auto& gs = out.percept.gameState; gs && gs->unum && gs->team != Side::Unknown) {
     id_ = {gs->team, static_cast<std::uint8_t>(*gs->unum)};
   }
@@ -61,7 +59,7 @@ Result<std::optional<Polled>> AgentConnection::poll(std::chrono::milliseconds ti
 }
 
 Status AgentConnection::send(const Action& action) {
-  return port_.send(protocol::writeEffectors(toEffectors(action, config_.syncMode)));
+  return port_.sendEffectors(toEffectors(action, config_.syncMode));
 }
 
 }  // namespace scorpius::agent

@@ -15,4 +15,5 @@ scorpius_test(sim_tests
     ball_model_calibration_test.cpp
     percept_stream_test.cpp
     percept_reuse_test.cpp
+    wire_image_test.cpp
   DEPS sim protocol)
