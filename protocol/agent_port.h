@@ -37,6 +37,10 @@ class AgentPort {
   virtual Status sendEffectors(std::vector<Effector> commands);
   virtual Result<std::optional<Percept>> receivePercept(std::chrono::milliseconds timeout,
                                                         std::string_view source);
+  // Gives back a percept the caller is done with, so a port that hands percepts across can
+  // write a later one into its lists and strings instead of allocating new ones. The default
+  // drops it.
+  virtual void recycle(Percept&& spent) { (void)spent; }
 };
 
 }  // namespace scorpius::protocol

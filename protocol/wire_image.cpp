@@ -122,17 +122,40 @@ void imageVision(Vision& v) {
   }
 }
 
-// The effector reader's number for a finite v: writeEffectors' text ("%g", 6 digits) read
-// back. A short decimal (no exponent, at most 15 digits) is the exact mantissa divided once by
-// an exact power of ten, which is correctly rounded and so parseDouble's (from_chars) value;
-// other forms go through parseDouble itself. A finite number's text is always finite.
-double effectorNumber(double v) {
+// writeEffectors' number text ("%g", 6 significant digits) read back, through the text.
+// A short decimal (no exponent, at most 15 digits) is the exact mantissa divided once by an
+// exact power of ten, correctly rounded, so parseDouble's (from_chars) value as well.
+double effectorNumberViaText(double v) {
   char text[32];
   const auto end = std::to_chars(text, text + sizeof text, v, std::chars_format::general, 6).ptr;
   const std::string_view atom(text, static_cast<std::size_t>(end - text));
   double read = 0;
   if (scanShortDouble(atom, read)) return read;
   return parseDouble(atom).value_or(read);
+}
+
+// The same value for a finite v without the text. The text is v rounded to six significant
+// digits, D = m * 10^(e-5) with m the integer nearest |v| * 10^(5-e); the reader rounds D
+// once, which is what one IEEE multiplication or division of the exact m by the exact power
+// 10^|5-e| does. Where the product's own rounding could move m (within 1e-6 of a tie), where
+// |v| * 10^(5-e) is not in [1e5, 999999] (a misjudged decade, or a round-up to 10^6) or the
+// power is not exact, the text decides.
+double effectorNumber(double v) {
+  static constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (v == 0) return v;  // "0" or "-0"
+  const double a = std::abs(v);
+  const int k = 5 - static_cast<int>(std::floor(std::log10(a)));
+  if (k < -22 || k > 22) return effectorNumberViaText(v);
+  const double scale = kPow10[k < 0 ? -k : k];
+  const double p = k >= 0 ? a * scale : a / scale;
+  const double m = std::nearbyint(p);
+  if (!(p >= 1e5 && p <= 999999.0) || std::abs(std::abs(p - m) - 0.5) < 1e-6) {
+    return effectorNumberViaText(v);
+  }
+  const double image = k >= 0 ? m / scale : m * scale;
+  return v < 0 ? -image : image;
 }
 
 // The longest number appendNumber writes, with its leading space.

@@ -56,7 +56,37 @@ struct Channel {
   std::string reason;
   std::shared_ptr<Doorbell> doorbell;
   std::size_t maxMessageBytes = 0;
+  // Percepts the agent gave back (AgentPort::recycle), their visions apart: a vision comes
+  // every few cycles, so a percept without one must not free the lists of the next one.
+  std::vector<protocol::Percept> spare;
+  std::vector<protocol::Vision> spareVisions;
 };
+
+// A recycled percept holds this many at most: one in the queue, one being read, one spare.
+constexpr std::size_t kMaxSpare = 3;
+
+// dst = src, written into dst's storage and a spare vision's (a copy that reuses their
+// vectors' capacity allocates nothing once the lists have reached their usual sizes).
+void assignReusing(protocol::Percept& dst, const protocol::Percept& src, Channel& c) {
+  dst.serverTime_s = src.serverTime_s;
+  dst.gameState = src.gameState;
+  dst.heard = src.heard;
+  dst.agentState = src.agentState;
+  dst.otherPerceptors = src.otherPerceptors;
+  if (!src.vision) {
+    dst.vision.reset();
+    return;
+  }
+  if (!dst.vision && !c.spareVisions.empty()) {
+    dst.vision.emplace(std::move(c.spareVisions.back()));
+    c.spareVisions.pop_back();
+  }
+  if (dst.vision) {
+    *dst.vision = *src.vision;
+  } else {
+    dst.vision = src.vision;
+  }
+}
 
 class InProcessPort final : public protocol::AgentPort {
  public:
@@ -95,6 +125,15 @@ class InProcessPort final : public protocol::AgentPort {
         protocol::parsePercept(m.typed ? protocol::writePercept(m.percept) : m.text, source);
     if (!parsed) return parsed.error();
     return std::optional<protocol::Percept>(std::move(parsed.value()));
+  }
+
+  void recycle(protocol::Percept&& spent) override {
+    std::lock_guard lock(c_->mutex);
+    if (spent.vision && c_->spareVisions.size() < kMaxSpare) {
+      c_->spareVisions.push_back(std::move(*spent.vision));
+    }
+    spent.vision.reset();
+    if (c_->spare.size() < kMaxSpare) c_->spare.push_back(std::move(spent));
   }
 
   void close() override {
@@ -153,9 +192,22 @@ class InProcessConnection final : public AgentConnection {
     return !c_->agentClosed && !c_->serverClosed;
   }
   bool deliver(const std::string& message) override { return push(ToAgent{message, {}, false}); }
-  // The percept itself, copied: the server reuses its storage next cycle.
+  // The percept itself, copied (the server reuses its storage next cycle) into storage the
+  // agent gave back.
   bool deliverPercept(const protocol::Percept& percept, std::string&) override {
-    return push(ToAgent{{}, percept, true});
+    {
+      std::lock_guard lock(c_->mutex);
+      if (c_->agentClosed || c_->serverClosed) return false;
+      ToAgent& m = c_->toAgent.emplace_back();
+      m.typed = true;
+      if (!c_->spare.empty()) {
+        m.percept = std::move(c_->spare.back());
+        c_->spare.pop_back();
+      }
+      assignReusing(m.percept, percept, *c_);
+    }
+    c_->toAgentReady.notify_all();
+    return true;
   }
   void close(const std::string& reason) override {
     {

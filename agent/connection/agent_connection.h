@@ -9,6 +9,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "agent/skills/action.h"
 #include "protocol/agent_perceptors.h"
@@ -41,6 +42,8 @@ class AgentConnection {
   // ("<team> #<unum>: perceptor message: byte N: ...").
   Result<std::optional<Polled>> poll(std::chrono::milliseconds timeout);
   Status send(const Action& action);
+  // Hands a polled percept back once it has been read, so the port can reuse its storage.
+  void recycle(protocol::Percept&& spent) { port_.recycle(std::move(spent)); }
 
   [[nodiscard]] bool ready() const { return phase_ == Phase::Ready; }
   [[nodiscard]] PlayerId id() const { return id_; }

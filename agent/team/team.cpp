@@ -119,7 +119,9 @@ Status Team::stepPlayer(std::size_t i) {
     if (!got) return Error{who() + ": " + got.error().message};
     if (!got.value()) return Ok{};
     pl.world->update(got.value()->percept);
-    if (!got.value()->yourTurn) continue;
+    const bool yourTurn = got.value()->yourTurn;
+    pl.conn->recycle(std::move(got.value()->percept));
+    if (!yourTurn) continue;
     const Side side = pl.conn->id().side;
     if (config_.hint != Side::Unknown && side != config_.hint) {
       return Error{who() + ": the server gave side " + std::string(sideName(side)) + ", expected " +

@@ -276,6 +276,35 @@ TEST(WireImage, EffectorsReadAsTheirText) {
   }
 }
 
+// Effector numbers of every magnitude, at and next to a six-digit tie and a decade: the image
+// is the text's reading.
+TEST(WireImage, EffectorNumbersReadAsTheirText) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(1.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  std::vector<double> values = {1.0,      10.0,     1e-4,      1e5,   1e6,    999999.5,
+                                9.999995, 1.000005, 0.1234565, 1e300, 5e-324, 123456.5};
+  for (int i = 0; i < 40000; ++i) {
+    const int e = exponent(rng);
+    const double v = unit(rng) * std::pow(10.0, e);
+    const double tie = (std::floor(v * std::pow(10.0, 5 - e)) + 0.5) * std::pow(10.0, e - 5);
+    for (double x : {v, tie, std::nextafter(tie, 0.0), std::nextafter(tie, INFINITY),
+                     std::pow(10.0, e), std::nextafter(std::pow(10.0, e), 0.0)}) {
+      values.push_back(i % 2 ? x : -x);
+    }
+  }
+  for (double v : values) {
+    std::vector<Effector> cmds = {KickCommand{v, -v}};
+    ASSERT_TRUE(toWireImage(cmds, 4096)) << v;
+    std::string text;
+    appendNumber(text, v);
+    const double read = parseDouble(text).value();
+    const auto& k = std::get<KickCommand>(cmds[0]);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(k.elevation_deg), std::bit_cast<std::uint64_t>(read))
+        << text;
+  }
+}
+
 TEST(WireImage, EffectorsTheTextWouldChangeHaveNoImage) {
   const auto refused = [](std::vector<Effector> cmds, std::size_t maxBytes = 4096) {
     const std::string before = writeEffectors(cmds);
@@ -307,6 +336,20 @@ TEST(WireImage, AnInProcessPortReadsAHandedPerceptAsItsText) {
   auto asText = pair.agent->receive(std::chrono::milliseconds(0));
   ASSERT_TRUE(asText.ok() && asText->has_value());
   EXPECT_EQ(**asText, writePercept(p));
+  // Recycled storage (a vision kept apart while percepts without one pass) reads the same.
+  Percept small = sample();
+  small.vision->players.clear();
+  Percept noVision = sample();
+  noVision.vision.reset();
+  noVision.heard.clear();
+  for (const Percept* next :
+       std::vector<const Percept*>{&small, &noVision, &p, &noVision, &small}) {
+    ASSERT_TRUE(pair.server->deliverPercept(*next, scratch));
+    auto got = pair.agent->receivePercept(std::chrono::milliseconds(0), "test");
+    ASSERT_TRUE(got.ok() && got->has_value());
+    EXPECT_EQ(Bits::of(**got), viaText(*next));
+    pair.agent->recycle(std::move(**got));
+  }
   // A percept without an image goes as its text, and its error is the reader's.
   Percept bad = sample();
   bad.vision->landmarks[0].name = "B";
