@@ -40,8 +40,11 @@ bool finite(const Polar& p) {
 
 // A sphere player, (P (team X) (id n) (pol ...)): the readers give every other form the same
 // fields too, but a Nao's named parts would need the keyword checks of each part name.
-bool hasPlainText(const SeenPlayer& p) {
-  if (!isPlainAtom(p.team) || !isWhole(p.id) || p.parts.size() != 1) return false;
+// `teamIsPlain`: its team name equals one already checked (a See lists runs of two teams).
+bool hasPlainText(const SeenPlayer& p, bool teamIsPlain) {
+  if (!(teamIsPlain || isPlainAtom(p.team)) || !isWhole(p.id) || p.parts.size() != 1) {
+    return false;
+  }
   return p.parts[0].name.empty() && finite(p.parts[0].pol);
 }
 
@@ -55,8 +58,10 @@ bool hasPlainText(const Vision& v) {
     if (!isLandmarkName(l.name) || !finite(l.pol)) return false;
   }
   if (v.ball && !finite(*v.ball)) return false;
+  const std::string* plainTeam = nullptr;  // the last player's, found plain
   for (const auto& p : v.players) {
-    if (!hasPlainText(p)) return false;
+    if (!hasPlainText(p, plainTeam && p.team == *plainTeam)) return false;
+    plainTeam = &p.team;
   }
   for (const auto& l : v.lines) {
     if (!finite(l.a) || !finite(l.b)) return false;

@@ -212,15 +212,19 @@ void MatchServer::takeMessages(Peer& peer, AgentCommand& out) {
   }
 }
 
-std::vector<AgentCommand> MatchServer::takeCommands() {
-  std::vector<AgentCommand> commands;
+// Written over the kept list: each entry keeps its effector list's storage between cycles.
+std::span<const AgentCommand> MatchServer::takeCommands() {
+  std::size_t n = 0;
   for (auto& peer : peers_) {
     if (!peer.alive) continue;
-    AgentCommand c{peer.slot, {}};
+    if (n == commands_.size()) commands_.emplace_back();
+    AgentCommand& c = commands_[n];
+    c.agent = peer.slot;
+    c.effectors.clear();
     takeMessages(peer, c);
-    if (!c.effectors.empty()) commands.push_back(std::move(c));
+    if (!c.effectors.empty()) ++n;
   }
-  return commands;
+  return {commands_.data(), n};
 }
 
 void MatchServer::deliver(const StepEvents& events) {
@@ -241,8 +245,7 @@ const StepEvents& MatchServer::runCycle() {
   } else {
     pollPeers();
   }
-  const auto commands = takeCommands();
-  step(params_, state_, commands, events_, perceptStorage_);
+  step(params_, state_, takeCommands(), events_, perceptStorage_);
   deliver(events_);
   for (const auto& e : events_.events) {
     if (e.kind == EventKind::AgentRefused) {

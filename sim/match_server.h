@@ -12,6 +12,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,7 @@ class MatchServer {
   void pollPeers();
   bool allSynced() const;
   void waitForSync();
-  std::vector<AgentCommand> takeCommands();
+  std::span<const AgentCommand> takeCommands();
   void parseArrived(Peer& peer);
   bool parseOne(Peer& peer, const std::string& message);
   bool takeTyped(Peer& peer, std::vector<protocol::Effector>& commands);
@@ -96,6 +97,7 @@ class MatchServer {
   std::string scratch_;
   StepEvents events_;
   PerceptStorage perceptStorage_;
+  std::vector<AgentCommand> commands_;  // this cycle's, see takeCommands
 };
 
 }  // namespace scorpius::sim

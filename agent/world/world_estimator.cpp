@@ -206,12 +206,13 @@ void WorldEstimator::updateBall(const protocol::Vision& v, double /*dt_s*/) {
 }
 
 void WorldEstimator::updatePlayers(const protocol::Vision& v) {
+  const Eigen::Vector3d camera = cameraWorld();  // the loop changes only the player beliefs
   for (const auto& seen : v.players) {
     if (seen.parts.empty()) continue;
     const bool mate = seen.team == wm_.teamName;
     if (mate && seen.id == wm_.self.unum) continue;  // an agent sees its own body (§4.4)
     const Eigen::Vector3d w =
-        cameraWorld() + polarToWorld(playerPolar(seen), wm_.me.panWorld_rad, wm_.me.tilt_rad);
+        camera + polarToWorld(playerPolar(seen), wm_.me.panWorld_rad, wm_.me.tilt_rad);
     const Eigen::Vector2d own = fromField(wm_.self.side, w.head<2>());
     auto& list = mate ? wm_.teammates : wm_.opponents;
     PlayerBelief* b = findBelief(list, seen.id);
