@@ -280,7 +280,9 @@ void WorldEstimator::ageBeliefs() {
   auto confidenceOf = [&](BeliefSource src, double lastSeen) {
     const double base = src == BeliefSource::Heard ? w.heardConfidence : 1.0;
     const double age = std::max(0.0, wm_.serverTime_s - lastSeen);
-    return base * std::exp2(-age / w.confidenceHalfLife_s);
+    // Seen this cycle: exp2(+-0) is exactly 1, so the product is base; skip the call.
+    const double halvings = -age / w.confidenceHalfLife_s;
+    return halvings == 0.0 ? base : base * std::exp2(halvings);
   };
   if (wm_.ball.known()) {
     wm_.ball.confidence =
