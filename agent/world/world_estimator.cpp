@@ -242,7 +242,8 @@ void WorldEstimator::applyHeard(const protocol::HeardMessage& h) {
   if (!msg || msg->sender == wm_.self.unum) return;
   const double observed = wm_.serverTime_s - std::max(0.0, wm_.gameTime_s - msg->observed_s);
   const double conf = params_.world.heardConfidence;
-  auto fill = [&](std::vector<PlayerBelief>& list, Side side, int unum, Eigen::Vector2d pos) {
+  auto fill = [&](std::vector<PlayerBelief>& list, Side side, int unum,
+                  const Eigen::Vector2d& pos) {
     PlayerBelief* b = findBelief(list, unum);
     if (!b) {
       list.push_back({});

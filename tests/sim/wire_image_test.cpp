@@ -120,11 +120,12 @@ TEST(WireImage, TheEmbeddedServersPerceptsReadAsTheirText) {
   for (int i = 0; i < 10; ++i) {
     const sim::AgentSlot a = sim::addAgent(s);
     (void)sim::step(params, s, std::vector<sim::AgentCommand>{{a, {SceneCommand{"s.rsg", -1}}}});
-    (void)sim::step(params, s,
-                    std::vector<sim::AgentCommand>{
-                        {a,
-                         {InitCommand{i / 2 + 1, i % 2 ? "Reds" : "Blues"},
-                          BeamCommand{-1.5 - 1.5 * (i / 2), 2.0 * (i / 2) - 4.0, 0}}}});
+    (void)sim::step(
+        params, s,
+        std::vector<sim::AgentCommand>{{a,
+                                        {InitCommand{i / 2 + 1, i % 2 ? "Reds" : "Blues"},
+                                         BeamCommand{-1.5 - 1.5 * static_cast<double>(i / 2),
+                                                     2.0 * static_cast<double>(i / 2) - 4.0, 0}}}});
   }
   std::size_t percepts = 0, seen = 0, heard = 0;
   for (int c = 0; c < 150; ++c) {
