@@ -87,6 +87,7 @@ bool hasPlainText(const Percept& p) {
   if (const auto& gs = p.gameState) {
     if ((gs->unum && !isWhole(*gs->unum)) || !isWhole(gs->scoreLeft) || !isWhole(gs->scoreRight) ||
         !std::isfinite(gs->gameTime_s) ||
+        static_cast<std::size_t>(gs->playMode) >= kPlayModeCount ||
         playModeFromName(playModeName(gs->playMode)) != gs->playMode) {
       return false;
     }
