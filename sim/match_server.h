@@ -12,6 +12,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,7 @@ class MatchServer {
   struct Peer {
     std::unique_ptr<AgentConnection> conn;
     AgentSlot slot = 0;
-    std::deque<std::string> raw;  // arrived, not yet parsed
+    std::deque<ArrivedMessage> raw;  // arrived, not yet parsed
     std::deque<Parsed> inbox;
     int missedSyncs = 0;
     bool alive = true;
@@ -77,9 +78,10 @@ class MatchServer {
   void pollPeers();
   bool allSynced() const;
   void waitForSync();
-  std::vector<AgentCommand> takeCommands();
+  std::span<const AgentCommand> takeCommands();
   void parseArrived(Peer& peer);
   bool parseOne(Peer& peer, const std::string& message);
+  bool takeTyped(Peer& peer, std::vector<protocol::Effector>& commands);
   void takeMessages(Peer& peer, AgentCommand& out);
   void drop(Peer& peer, const std::string& why);
   void deliver(const StepEvents& events);
@@ -95,6 +97,7 @@ class MatchServer {
   std::string scratch_;
   StepEvents events_;
   PerceptStorage perceptStorage_;
+  std::vector<AgentCommand> commands_;  // this cycle's, see takeCommands
 };
 
 }  // namespace scorpius::sim

@@ -206,12 +206,13 @@ void WorldEstimator::updateBall(const protocol::Vision& v, double /*dt_s*/) {
 }
 
 void WorldEstimator::updatePlayers(const protocol::Vision& v) {
+  const Eigen::Vector3d camera = cameraWorld();  // the loop changes only the player beliefs
   for (const auto& seen : v.players) {
     if (seen.parts.empty()) continue;
     const bool mate = seen.team == wm_.teamName;
     if (mate && seen.id == wm_.self.unum) continue;  // an agent sees its own body (§4.4)
     const Eigen::Vector3d w =
-        cameraWorld() + polarToWorld(playerPolar(seen), wm_.me.panWorld_rad, wm_.me.tilt_rad);
+        camera + polarToWorld(playerPolar(seen), wm_.me.panWorld_rad, wm_.me.tilt_rad);
     const Eigen::Vector2d own = fromField(wm_.self.side, w.head<2>());
     auto& list = mate ? wm_.teammates : wm_.opponents;
     PlayerBelief* b = findBelief(list, seen.id);
@@ -241,7 +242,8 @@ void WorldEstimator::applyHeard(const protocol::HeardMessage& h) {
   if (!msg || msg->sender == wm_.self.unum) return;
   const double observed = wm_.serverTime_s - std::max(0.0, wm_.gameTime_s - msg->observed_s);
   const double conf = params_.world.heardConfidence;
-  auto fill = [&](std::vector<PlayerBelief>& list, Side side, int unum, Eigen::Vector2d pos) {
+  auto fill = [&](std::vector<PlayerBelief>& list, Side side, int unum,
+                  const Eigen::Vector2d& pos) {
     PlayerBelief* b = findBelief(list, unum);
     if (!b) {
       list.push_back({});
@@ -279,7 +281,9 @@ void WorldEstimator::ageBeliefs() {
   auto confidenceOf = [&](BeliefSource src, double lastSeen) {
     const double base = src == BeliefSource::Heard ? w.heardConfidence : 1.0;
     const double age = std::max(0.0, wm_.serverTime_s - lastSeen);
-    return base * std::exp2(-age / w.confidenceHalfLife_s);
+    // Seen this cycle: exp2(+-0) is exactly 1, so the product is base; skip the call.
+    const double halvings = -age / w.confidenceHalfLife_s;
+    return halvings == 0.0 ? base : base * std::exp2(halvings);
   };
   if (wm_.ball.known()) {
     wm_.ball.confidence =
