@@ -67,6 +67,10 @@ Result<MatchConfig> matchConfig(const MatchArgs& args) {
   }
   c.robovizLimit.datagramsPerSecond = args.robovizRate;
   if (!args.connect.empty()) return c;  // the server writes the log
+  // Without frames, a trace file or RoboViz nothing reads the traces' ball paths.
+  if (args.noRender && c.tracePath.empty() && !c.roboviz) {
+    c.left.ballPathsInTraces = c.right.ballPathsInTraces = false;
+  }
   if (c.logPath.empty() && !args.render.out.empty()) {
     c.logPath = (std::filesystem::path(args.render.out) / "sparkmonitor.log").string();
   }

@@ -291,4 +291,26 @@ std::optional<double> Trajectory::timeToCover(double distance_m) const {
   return std::nullopt;
 }
 
+double Trajectory::startHorizontalSpeed() const {
+  if (flightCount_ > 0) return flights_[0].horizontalSpeed_mps;
+  return horizontalSpeed(rolling_ ? roll_ : next_);  // the roll keeps the start's v_xy
+}
+
+// timeUntilSpeedBelow()'s walk over the stored segments, solving the next ones when it runs out.
+double Trajectory::timeUntilSpeedBelow(double speed_mps) const {
+  if (startHorizontalSpeed() <= speed_mps) return 0.0;
+  double elapsed = 0.0;
+  for (int i = 0; i < flightCount_ || solveNext(); ++i) {
+    const Flight& f = flights_[static_cast<std::size_t>(i)];
+    const double vh = f.horizontalSpeed_mps;
+    if (vh <= speed_mps) return elapsed;  // the bounce that began this flight took it below
+    const double t = std::log(vh / speed_mps) / p_.airDecay_per_s;
+    if (t <= f.duration_s) return elapsed + t;
+    elapsed += f.duration_s;
+  }
+  if (speed_mps <= 0.0) return std::numeric_limits<double>::infinity();
+  const double vh = horizontalSpeed(roll_);
+  return vh <= speed_mps ? elapsed : elapsed + std::log(vh / speed_mps) / p_.rollingDecay_per_s;
+}
+
 }  // namespace scorpius::ball

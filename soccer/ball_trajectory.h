@@ -25,6 +25,8 @@ class Trajectory {
   [[nodiscard]] BallState at(double dt_s) const;
   // timeToCover(s, distance_m, p), bit for bit.
   [[nodiscard]] std::optional<double> timeToCover(double distance_m) const;
+  // timeUntilSpeedBelow(s, speed_mps, p), bit for bit.
+  [[nodiscard]] double timeUntilSpeedBelow(double speed_mps) const;
 
   // The contacts a prediction follows at most (ball_model.cpp stops there too).
   static constexpr int kMaxContacts = 24;
@@ -46,6 +48,8 @@ class Trajectory {
   // Solves the next flight (true), or, once the ball no longer flies, the rolling remainder
   // (false, and every later call returns false at once).
   bool solveNext() const;
+  // |v_xy| of the start state, whatever has been solved so far.
+  [[nodiscard]] double startHorizontalSpeed() const;
 
   BallModelParams p_;
   mutable std::array<Flight, kMaxContacts> flights_;  // the first flightCount_ are solved

@@ -28,9 +28,13 @@ struct Phase1Result {  // own-side frame
 [[nodiscard]] Phase1Result runPhase1(const WorldModel& wm, const Phase1Inputs& in,
                                      const AgentParams& p);
 
+// How far ahead a trace's predicted ball path reaches.
+inline constexpr double kBallPathHorizon_s = 3.0;
+
 // Player, time, beliefs (with the predicted ball path, one point per trace.pathStep_s over
-// horizon_s) and the phase-1 verdicts, all turned into the field frame.
+// horizon_s; none for a negative horizon_s) and the phase-1 verdicts, all turned into the
+// field frame.
 void writePhase1Trace(DecisionTrace& trace, const WorldModel& wm, const Phase1Result& r,
-                      const AgentParams& p, double horizon_s = 3.0);
+                      const AgentParams& p, double horizon_s = kBallPathHorizon_s);
 
 }  // namespace scorpius::agent

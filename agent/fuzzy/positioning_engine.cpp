@@ -45,4 +45,9 @@ PositioningDistances PositioningEngine::lookup(double ballX_m) const {
   return d;
 }
 
+double PositioningEngine::lookup(double ballX_m, Role role) const {
+  const std::array<double, 1> in{ballX_m};
+  return surface_->evaluate(in, static_cast<std::size_t>(role));
+}
+
 }  // namespace scorpius::agent

@@ -29,6 +29,8 @@ class PositioningEngine {
   [[nodiscard]] PositioningEngine clone() const;
   PositioningDistances infer(double ballX_m, FuzzyTrace* trace = nullptr);
   [[nodiscard]] PositioningDistances lookup(double ballX_m) const;
+  // lookup(ballX_m).forRole(role) alone (one channel of the surface, not four).
+  [[nodiscard]] double lookup(double ballX_m, Role role) const;
 
   [[nodiscard]] FuzzyEngine& engine() { return engine_; }
   [[nodiscard]] const LookupSurface& surface() const { return *surface_; }

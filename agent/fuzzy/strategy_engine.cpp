@@ -1,8 +1,9 @@
 #include "agent/fuzzy/strategy_engine.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
+
+#include "protocol/fixed_number.h"
 
 namespace scorpius::agent {
 
@@ -54,10 +55,12 @@ void StrategyEngine::firedRules(const StrategyDecision& d, std::vector<std::stri
   for (const RuleConclusion& r : rules_) {
     const double degree = d.memberships[r.term];
     if (!(degree > 0.0)) continue;
-    char buf[16];
-    std::snprintf(buf, sizeof buf, " @%.2f", degree);
+    // " @%.2f" of the degree: writeFixed writes printf's text, without printf's cost.
+    char buf[2 + protocol::kFixedMax] = {' ', '@'};
+    const char* end = protocol::writeFixed(buf + 2, degree);
     if (n == out.size()) out.emplace_back();
-    out[n].assign(r.text).append(buf);  // an existing string keeps its storage
+    out[n].assign(r.text).append(
+        buf, static_cast<std::size_t>(end - buf));  // an existing string keeps its storage
     ++n;
   }
   out.resize(n);

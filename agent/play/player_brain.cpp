@@ -26,6 +26,7 @@
 #include "agent/strategy/team_frame.h"
 #include "agent/strategy/team_strategy.h"
 #include "soccer/ball_model.h"
+#include "soccer/ball_trajectory.h"
 
 namespace scorpius::agent {
 namespace {
@@ -56,7 +57,7 @@ bool isKick(PlayAction a) {
 template <typename Buffer>
 Buffer emptied(Buffer&& b) {
   b.clear();
-  return std::move(b);
+  return std::forward<Buffer>(b);  // callers pass rvalues: a move
 }
 
 // Starts the cycle's trace: every field as DecisionTrace{} has it, but the storage of the
@@ -96,18 +97,21 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
   const AgentParams& p = assets_.params;
   Situation s;
   // Every player we believe in, ours first (we are index 0): the head of the list is ours.
-  players_.clear();
-  players_.push_back({wm.self, wm.me.pos_m, wm.me.vel_mps});
-  for (const auto& t : wm.teammates) players_.push_back({t.id, t.pos_m, t.vel_mps});
-  const std::size_t oursCount = players_.size();
-  for (const auto& o : wm.opponents) players_.push_back({o.id, o.pos_m, o.vel_mps});
+  // Written over in place (the list keeps its size from cycle to cycle, no push_back checks).
+  players_.resize(1 + wm.teammates.size() + wm.opponents.size());
+  std::size_t k = 0;
+  players_[k++] = {wm.self, wm.me.pos_m, wm.me.vel_mps};
+  for (const auto& t : wm.teammates) players_[k++] = {t.id, t.pos_m, t.vel_mps};
+  const std::size_t oursCount = k;
+  for (const auto& o : wm.opponents) players_[k++] = {o.id, o.pos_m, o.vel_mps};
   const std::span<const PlayerSnapshot> all(players_);
   const std::span<const PlayerSnapshot> ours = all.first(oursCount);
 
   const double slow = p.dribble.maxBallControllableSpeed_mps;
-  const double t = ball::timeUntilSpeedBelow(wm.ball.state, slow, p.ballModel);
-  BallSnapshot ball{wm.ballPos(), wm.ball.state.vel_mps.head<2>(),
-                    ball::predict(wm.ball.state, t, p.ballModel).pos_m.head<2>(), t};
+  // One trajectory for both questions: a flying ball's contacts are solved once.
+  const ball::Trajectory path(wm.ball.state, p.ballModel);
+  const double t = path.timeUntilSpeedBelow(slow);
+  BallSnapshot ball{wm.ballPos(), wm.ball.state.vel_mps.head<2>(), path.at(t).pos_m.head<2>(), t};
   s.controllable_m = ball.controllablePoint_m;
   const OwnershipParams op{slow, 1.0};
   const auto nearest = nearestPlayerToBall(ours, ball, op);
@@ -128,7 +132,7 @@ PlayerBrain::Situation PlayerBrain::assess(const WorldModel& wm, DecisionTrace& 
         strategicArea(assets_.formation, wm.self.unum, d.value, ball.pos_m, wm.field);
     s.area = area.area;
     s.home_m = area.home_m;
-    const double keep = assets_.positioning.lookup(ball.pos_m.x()).forRole(slot.role);
+    const double keep = assets_.positioning.lookup(ball.pos_m.x(), slot.role);
     s.position_m = strategicPosition(s.area, s.home_m, ball.pos_m, keep);
     // Attack and GoodToGoal: the attackers wait at their finishing spots.
     if (d.value >= static_cast<double>(Strategy::Attack) - 0.5) {
@@ -182,7 +186,7 @@ void PlayerBrain::decide(const WorldModel& wm, Action& a, DecisionTrace& trace) 
   const SetPlay play = setPlayOf(wm.playMode, wm.self.side);
   const bool goalie = assets_.formation.slot(wm.self.unum).role == Role::Goalie;
   if (play == SetPlay::Idle || play == SetPlay::Beam) {
-    writePhase1Trace(trace, wm, Phase1Result{}, assets_.params);
+    writePhase1Trace(trace, wm, Phase1Result{}, assets_.params, ballPathHorizon_s());
     kicking_ = false;
     if (play == SetPlay::Idle) {
       trace.action = "Idle";
@@ -225,7 +229,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
   const bool hasBall =
       nearest && wm.ballFromMe().head<2>().norm() <= assets_.params.play.withBallDistance_m;
   if (hasBall && carryingOn(wm)) {
-    writePhase1Trace(trace, wm, Phase1Result{}, p);
+    writePhase1Trace(trace, wm, Phase1Result{}, p, ballPathHorizon_s());
     // The pass being carried out stays in the trace, so the kick that ends it is a pass
     // (match statistics and overlays read the chosen candidate).
     if (committed_ == PlayAction::Pass) trace.pass = committedPass_;
@@ -274,7 +278,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
       trace.checks.size() > firstCheck ? std::string_view(trace.checks.back().name) : "";
   // PassToShooter plays its own candidate, and the trace says so (overlays draw the chosen).
   if (lastCheck == "PassToShooter") r.pass.chosen = shotPass.candidate;
-  writePhase1Trace(trace, wm, r, p);
+  writePhase1Trace(trace, wm, r, p, ballPathHorizon_s());
   // ShootAnyway kicks at its target; the trace keeps the DM's own verdict (no dt > 0).
   if (lastCheck == "ShootAnyway") {
     r.shoot.ok = true;
@@ -300,7 +304,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
 
 void PlayerBrain::playGoalie(const WorldModel& wm, const Situation& s, bool mayPlayBall, Action& a,
                              DecisionTrace& trace) {
-  writePhase1Trace(trace, wm, Phase1Result{}, assets_.params);
+  writePhase1Trace(trace, wm, Phase1Result{}, assets_.params, ballPathHorizon_s());
   const bool goalKick = wm.playMode == (wm.self.side == Side::Left ? PlayMode::GoalKickLeft
                                                                    : PlayMode::GoalKickRight);
   const GoalieInputs in{wm, assets_.params, mayPlayBall && s.nearest, goalKick};

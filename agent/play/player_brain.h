@@ -38,6 +38,8 @@ class PlayerBrain {
 
   // One cycle: fills `a` (own-side frame) and `trace` (field frame, overwritten).
   void decide(const WorldModel& wm, Action& a, DecisionTrace& trace);
+  // Off: the traces' ballPath_m stays empty (TeamConfig::ballPathsInTraces); on by default.
+  void setBallPathsInTraces(bool on) { ballPaths_ = on; }
 
  private:
   struct Situation {  // what phase 2 worked out before selecting (own-side frame)
@@ -64,6 +66,9 @@ class PlayerBrain {
 
   const PlayAssets& assets_;
   PlaySwitches switches_;
+  bool ballPaths_ = true;
+  // writePhase1Trace's horizon for the trace's ball path: none (negative) when it is off.
+  [[nodiscard]] double ballPathHorizon_s() const { return ballPaths_ ? kBallPathHorizon_s : -1.0; }
   KickToSkill kick_{"KickTo"};
   bool kicking_ = false;  // last cycle ran kick_ (so its state machine carries on)
   // The kick being carried out: its action, order, ball position when chosen, cycles since.

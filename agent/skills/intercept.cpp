@@ -2,6 +2,7 @@
 
 #include "agent/decide/time_models.h"
 #include "soccer/ball_model.h"
+#include "soccer/ball_trajectory.h"
 
 namespace scorpius::agent {
 
@@ -11,8 +12,10 @@ Interception interceptBall(const WorldModel& wm, const AgentParams& p,
   if (now.vel_mps.head<2>().norm() <= p.ballModel.stoppedSpeed_mps) {
     return {wm.ballPos(), 0.0, true};
   }
+  // predict(now, t) at every step, with a flying ball's contacts solved once, not per step.
+  const ball::Trajectory path(now, p.ballModel);
   for (double t = 0.0; t <= horizon_s; t += step_s) {
-    const BallState b = ball::predict(now, t, p.ballModel);
+    const BallState b = path.at(t);
     if (b.pos_m.z() > p.players.maxInterceptHeight_m) continue;  // it flies over us there
     const Eigen::Vector2d at = b.pos_m.head<2>();
     const double mine = playerTimeTo(wm.me.pos_m, wm.me.vel_mps, at, p.body.kickReach_m, p.body);

@@ -92,6 +92,7 @@ Result<std::unique_ptr<Team>> Team::createWith(
     p.conn = std::make_unique<AgentConnection>(*p.port, cc);
     p.world = std::make_unique<WorldEstimator>(team->assets_.params, cc.teamName, unum);
     p.brain = std::make_unique<PlayerBrain>(team->assets_, team->config_.switches);
+    p.brain->setBallPathsInTraces(team->config_.ballPathsInTraces);
     if (Status s = p.conn->start(); !s)
       return Error{who + " #" + std::to_string(unum) + ": " + s.error().message};
     team->players_.push_back(std::move(p));

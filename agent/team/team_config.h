@@ -37,6 +37,11 @@ struct TeamConfig {
   // How long step() waits for each player's percept: 0 for an in-process server that has
   // already delivered them; a few ms over TCP.
   std::chrono::milliseconds pollTimeout{0};
+  // Whether the decision traces carry the predicted ball path (DecisionTrace::ballPath_m,
+  // 16 ball predictions per player and cycle, about 8 % of an embedded match's work). Only
+  // the overlays and the trace file read it, never a decision, so a match that neither
+  // renders nor writes traces leaves it empty and plays the same match.
+  bool ballPathsInTraces = true;
 };
 
 // The body an agent plays with on a server of this profile (the JSON text of

@@ -18,16 +18,16 @@ struct Pair {
   double bearing_rad;
 };
 
-double bearingSpread(const std::vector<Pair>& pairs) {
-  double spread = 0.0;
+// Whether some two bearings are at least min_rad apart on the circle.
+bool bearingsSpreadAtLeast(const std::vector<Pair>& pairs, double min_rad) {
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     for (std::size_t j = i + 1; j < pairs.size(); ++j) {
       const double d =
           std::remainder(pairs[i].bearing_rad - pairs[j].bearing_rad, 2.0 * std::numbers::pi);
-      spread = std::max(spread, std::abs(d));
+      if (std::abs(d) >= min_rad) return true;  // the widest pair can only be wider
     }
   }
-  return spread;
+  return false;
 }
 
 // Least-squares yaw of world = p + R(yaw) rel over the horizontal components.
@@ -82,7 +82,7 @@ std::optional<LandmarkFix> fixFromLandmarks(std::span<const protocol::SeenLandma
   if (pairs.empty()) return std::nullopt;
   LandmarkFix fix;
   fix.used = static_cast<int>(pairs.size());
-  fix.yawEstimated = pairs.size() >= 2 && bearingSpread(pairs) >= kMinBearingSpread_rad;
+  fix.yawEstimated = pairs.size() >= 2 && bearingsSpreadAtLeast(pairs, kMinBearingSpread_rad);
   fix.yaw_rad = fix.yawEstimated ? procrustesYaw(pairs) : knownYaw_rad;
   const double c = std::cos(fix.yaw_rad), s = std::sin(fix.yaw_rad);
   std::vector<Eigen::Vector3d> rotated;

@@ -278,12 +278,20 @@ void WorldEstimator::applyHeard(const protocol::HeardMessage& h) {
 
 void WorldEstimator::ageBeliefs() {
   const auto& w = params_.world;
+  // The beliefs of one vision share their age, so the last exp2 is kept for the next belief
+  // of the same age (the same argument gives the same double).
+  double lastHalvings = 0.0, lastFactor = 1.0;
   auto confidenceOf = [&](BeliefSource src, double lastSeen) {
     const double base = src == BeliefSource::Heard ? w.heardConfidence : 1.0;
     const double age = std::max(0.0, wm_.serverTime_s - lastSeen);
     // Seen this cycle: exp2(+-0) is exactly 1, so the product is base; skip the call.
     const double halvings = -age / w.confidenceHalfLife_s;
-    return halvings == 0.0 ? base : base * std::exp2(halvings);
+    if (halvings == 0.0) return base;
+    if (halvings != lastHalvings) {
+      lastHalvings = halvings;
+      lastFactor = std::exp2(halvings);
+    }
+    return base * lastFactor;
   };
   if (wm_.ball.known()) {
     wm_.ball.confidence =

@@ -100,6 +100,8 @@ cli::MatchConfig matchConfig(const Options& o) {
   if (!left || !right) fail("team spec: " + (left ? right.error() : left.error()).message);
   c.left = std::move(left).value();
   c.right = std::move(right).value();
+  // As `scorpius match --no-render` without --traces: nothing reads the traces' ball paths.
+  c.left.ballPathsInTraces = c.right.ballPathsInTraces = false;
   return c;
 }
 

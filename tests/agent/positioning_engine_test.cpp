@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "fuzzy_test_paths.h"
 
@@ -52,6 +55,24 @@ TEST_F(PositioningTest, HalfBackCurveIsContinuous) {
   }
   // The steepest ramp moves 3 m of distance over 3 m of ball: 0.01 per 0.01 m, plus noise.
   EXPECT_LT(worst, 0.05);
+}
+
+// The one-role lookup the players use is the four-role lookup's entry for that role, bit for
+// bit, over the whole field and past its ends (clamped), and the table's Fig. 9 values.
+TEST_F(PositioningTest, OneRoleLookupIsTheAllRolesLookupsEntry) {
+  const std::array<Role, 4> roles{Role::Goalie, Role::Defender, Role::HalfBack, Role::Attacker};
+  for (int i = 0; i <= 3600; ++i) {
+    const double x = -18.0 + 0.01 * i;
+    const PositioningDistances all = engine_->lookup(x);
+    for (Role r : roles) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(engine_->lookup(x, r)),
+                std::bit_cast<std::uint64_t>(all.forRole(r)))
+          << x;
+    }
+  }
+  EXPECT_NEAR(engine_->lookup(-12.0, Role::Defender), 2.0, kCentroidTol);  // Sec1: Close
+  EXPECT_NEAR(engine_->lookup(12.0, Role::Attacker), 2.0, kCentroidTol);   // Sec4: Close
+  EXPECT_NEAR(engine_->lookup(4.0, Role::Goalie), 8.0, kCentroidTol);      // Sec3: Far
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -83,6 +85,34 @@ TEST_F(StrategyTest, FiredRulesFromTheLookupMatchFuzzylitesActivations) {
       EXPECT_NEAR(std::stod(hit->substr(hit->find('@') + 1)), r.activation, 0.02) << x;
     }
   }
+}
+
+// The degree after '@' is printf's "%.2f" of the rule's membership (firedRules writes it
+// without printf): every fired rule over the field, ramps and ties at x.xx5 included.
+TEST_F(StrategyTest, FiredRuleDegreesArePrintfsTwoDecimals) {
+  const std::array<std::string, 4> terms{"Danger", "Careful", "Attack", "GoodToGoal"};
+  std::size_t checked = 0, partial = 0;
+  for (int k = 0; k <= 6400; ++k) {
+    const double x = -16.0 + 32.0 * k / 6400.0;
+    for (BallOwnership o : {BallOwnership::Unknown, BallOwnership::Ours, BallOwnership::Theirs}) {
+      const StrategyDecision d = engine_->lookup(x, o);
+      for (const std::string& f : engine_->firedRules(d)) {
+        const std::size_t at = f.rfind(" @");
+        ASSERT_NE(at, std::string::npos) << f;
+        const std::size_t is = f.rfind("is ", at);
+        const auto term = std::find(terms.begin(), terms.end(), f.substr(is + 3, at - is - 3));
+        ASSERT_NE(term, terms.end()) << f;
+        const double degree = d.memberships[static_cast<std::size_t>(term - terms.begin())];
+        char want[32];
+        std::snprintf(want, sizeof want, "%.2f", degree);
+        EXPECT_EQ(f.substr(at + 2), want) << f << " at x = " << x;
+        ++checked;
+        partial += degree < 1.0;
+      }
+    }
+  }
+  EXPECT_GT(checked, 19200U);  // at least one rule fires everywhere
+  EXPECT_GT(partial, 1000U);   // and the ramps' fractional degrees are among them
 }
 
 TEST_F(StrategyTest, AtABoundaryBothNeighboursHalfActive) {

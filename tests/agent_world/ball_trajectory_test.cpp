@@ -48,6 +48,15 @@ int expectIdentical(const BallState& s, const BallModelParams& p) {
     }
     ++checks;
   }
+  // The speeds the players ask about (MaxBallControllableSpeed and others), the start's own
+  // speed, and the zero a decaying ball never reaches.
+  const double start = s.vel_mps.head<2>().norm();
+  for (double v : {0.0, 0.3, 1.0, 2.5, 6.0, 15.0, start, 0.5 * start}) {
+    const double a = trajectory.timeUntilSpeedBelow(v);
+    const double b = ball::timeUntilSpeedBelow(s, v, p);
+    EXPECT_TRUE(sameBits(a, b)) << "v = " << v << ": " << a << " vs " << b;
+    ++checks;
+  }
   return checks;
 }
 
@@ -136,6 +145,9 @@ TEST(BallTrajectory, AnswersDoNotDependOnTheOrderOfTheQuestions) {
       ASSERT_TRUE(sameState(mixed.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
       ASSERT_TRUE(sameState(copy.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
       ASSERT_TRUE(sameState(assigned.at(tq), ball::predict(s, tq, p))) << k << " t " << tq;
+      const double vq = 0.1 * dq;  // speeds 0-2.5 m/s, from a half-solved copy
+      ASSERT_TRUE(sameBits(copy.timeUntilSpeedBelow(vq), ball::timeUntilSpeedBelow(s, vq, p)))
+          << k << " v " << vq;
       const auto x = copy.timeToCover(dq), y = ball::timeToCover(s, dq, p);
       ASSERT_EQ(x.has_value(), y.has_value()) << k << " d " << dq;
       if (x) {

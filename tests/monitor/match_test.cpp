@@ -9,6 +9,7 @@
 #include "monitor/match_report.h"
 #include "monitor/sim_setup.h"
 #include "protocol/monitor_decoder.h"
+#include "protocol/trace_codec.h"
 #include "sim/sim_state.h"
 #include "test_helpers.h"
 
@@ -103,6 +104,43 @@ TEST(EmbeddedMatch, TheResultJsonNamesBothTeams) {
   EXPECT_EQ(j["left"]["kind"], "scorpius");
   EXPECT_EQ(j["right"]["kind"], "baseline");
   EXPECT_GE(j["game_time_s"].get<double>(), 2.0);
+}
+
+// TeamConfig::ballPathsInTraces off (what `scorpius match --no-render` does without --traces
+// or --roboviz): the same match cycle for cycle, and the same traces but for the empty path.
+TEST(EmbeddedMatch, WithoutBallPathsTheTracesAndTheMatchAreTheSame) {
+  MatchConfig withPaths = shortMatch(5, 3.0), without = shortMatch(5, 3.0);
+  without.left.ballPathsInTraces = without.right.ballPathsInTraces = false;
+  auto a = EmbeddedMatch::create(withPaths), b = EmbeddedMatch::create(without);
+  ASSERT_TRUE(a && b);
+  std::size_t paths = 0, compared = 0;
+  while (!(*a)->finished()) {
+    ASSERT_TRUE((*a)->step());
+    ASSERT_TRUE((*b)->step());
+    ASSERT_EQ(sim::stateHash((*a)->state()), sim::stateHash((*b)->state()));
+    for (Side side : {Side::Left, Side::Right}) {
+      const auto on = (*a)->traces(side), off = (*b)->traces(side);
+      ASSERT_EQ(on.size(), off.size());
+      for (std::size_t i = 0; i < on.size(); ++i) {
+        EXPECT_TRUE(off[i].ballPath_m.empty());
+        // 3 s ahead, a point every 0.2 s, the start included.
+        if (!on[i].ballPath_m.empty()) {
+          EXPECT_EQ(on[i].ballPath_m.size(), 16U);
+        }
+        paths += !on[i].ballPath_m.empty();
+        DecisionTrace stripped = on[i];
+        stripped.ballPath_m.clear();
+        const auto x = protocol::encodeTrace(stripped), y = protocol::encodeTrace(off[i]);
+        ASSERT_TRUE(x && y);
+        EXPECT_EQ(*x, *y) << "cycle " << (*a)->state().cycle << " player " << i;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_TRUE((*b)->finished());  // both end on the same cycle
+  EXPECT_GT(paths, 1000U);        // the paths were written where they are on
+  EXPECT_GT(compared, 3000U);
+  EXPECT_EQ(matchResultJson(**a, 5), matchResultJson(**b, 5));
 }
 
 }  // namespace
