@@ -1,7 +1,8 @@
 #pragma once
 // Turns a DrawList into unlit vertex ranges: discs, cones and polygons become triangle fans,
-// lines keep their pixel width as GL wide lines, text becomes glyph quads. World-space text is
-// placed upright at its projected point, so labels stay legible from every camera.
+// lines keep their pixel width as GL wide lines (ribbons for the CPU's ground overlays), text
+// becomes glyph quads. World-space text is placed upright at its projected point, so labels
+// stay legible from every camera.
 
 #include <optional>
 #include <vector>
@@ -34,5 +35,14 @@ void tessellateOverlays(const DrawList& list, const CameraView& camera, const Vi
 // The same for commands already in draw order (the renderer's split around the background).
 void tessellateCommands(const std::vector<const DrawCmd*>& ordered, const CameraView& camera,
                         const Viewport& viewport, FontAtlas& fonts, VertexBatch& batch);
+
+// Ground commands (flat on the grass, render/ground_overlays.h) as Screen triangles in pixels
+// for the CPU compositor: lines become ribbons of their pixel width, every vertex is projected
+// as GL projects it. `scratch` holds the world triangles on the way. False, with `out`
+// unusable, when a vertex is behind the camera (GL would clip it) or absurdly far off-screen:
+// the renderer then leaves the ground to GL.
+bool tessellateGroundOnScreen(const std::vector<const DrawCmd*>& ground, const CameraView& camera,
+                              const Viewport& viewport, FontAtlas& fonts, VertexBatch& scratch,
+                              VertexBatch& out);
 
 }  // namespace scorpius::render

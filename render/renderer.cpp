@@ -1,5 +1,9 @@
 #include "render/renderer.h"
 
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -70,6 +74,24 @@ std::vector<const DrawCmd*> afterBackground(const GroundPrefix& prefix, std::siz
   return rest;
 }
 
+// Alpha 255 on rows [begin, end): the frame is opaque whatever the field's marker alpha was.
+void makeOpaque(Image& image, int begin, int end) {
+  std::uint8_t* p = image.rgba.data() + image.pixelOffset(0, begin);
+  std::uint8_t* const last = image.rgba.data() + image.pixelOffset(0, end);
+  constexpr std::uint32_t kAlpha = 0xFF000000U;  // byte 3 of a little-endian RGBA word
+  static_assert(std::endian::native == std::endian::little);
+  // Four pixels a step in straight-line code, which GCC's -O2 turns into one vector OR (its
+  // cheap vectoriser leaves a plain loop with a remainder scalar). Rows hold 4-pixel groups
+  // whenever the width is a multiple of 4; the tail takes the rest.
+  for (; last - p >= 16; p += 16) {
+    std::array<std::uint32_t, 4> words{};
+    std::memcpy(words.data(), p, 16);
+    for (std::uint32_t& w : words) w |= kAlpha;
+    std::memcpy(p, words.data(), 16);
+  }
+  for (; p < last; p += 4) p[3] = 255;
+}
+
 }  // namespace
 
 struct Renderer::Gpu {
@@ -100,9 +122,15 @@ struct Renderer::Gpu {
   std::vector<DrawCmd> lastGround;   // the previous frame's ground prefix
   std::vector<DrawCmd> savedGround;  // the ground commands inside the saved background
   VertexBatch grass, markings, nets, overlays, labels, ground;
+  // The CPU's ground overlays (cpuGround below): world triangles on the way, then in pixels.
+  VertexBatch groundWorld, groundScreen;
+  // Sky, grass and markings are drawn with alpha 0 so the CPU knows the bare field's pixels
+  // (ScreenCompositor::OnFieldOnly); every read-back frame gets alpha 255 again.
+  bool fieldAlphaZero = false;
   VertexStream grassStream, markingsStream, netsStream, overlayStream, labelStream, groundStream;
   std::vector<MeshInstance> instances;
   ScreenTileCache screenTiles;  // the CPU screen overlays of the last frame, tile by tile
+  ScreenTileCache labelTiles;   // the same for the player numbers and the HUD
 
   void rebuildField(const FieldGeometry& field);
   BackgroundPlan planBackground(const Eigen::Matrix4f& vp, const GroundPrefix& prefix) const;
@@ -111,6 +139,8 @@ struct Renderer::Gpu {
   Status drawBackground(const Eigen::Matrix4f& vp, const BackgroundPlan& plan,
                         const GroundPrefix& prefix);
   void drawLit(const CameraView& camera);
+  bool tessellateGround(const GroundPrefix& prefix, const CameraView& camera,
+                        const Viewport& viewport);
 };
 
 void Renderer::Gpu::rebuildField(const FieldGeometry& field) {
@@ -163,8 +193,9 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const Background
     framebuffer.restoreBackground();
     return Ok{};
   }
-  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, 1.0f);
+  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, fieldAlphaZero ? 0.0f : 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (fieldAlphaZero) glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
@@ -172,6 +203,7 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const Background
   grassStream.draw(grass, Space::World, unlit, vp);
   glDisable(GL_DEPTH_TEST);  // markings lie on the grass: nothing else is drawn yet
   markingsStream.draw(markings, Space::World, unlit, vp);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   if (plan.baked > 0) {  // so do the ground overlays: blended in their order, no depth test
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -184,6 +216,15 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const Background
   backgroundView = vp;
   savedGround = groundCopies(prefix, plan.baked);
   return Ok{};
+}
+
+bool Renderer::Gpu::tessellateGround(const GroundPrefix& prefix, const CameraView& camera,
+                                     const Viewport& viewport) {
+  std::vector<const DrawCmd*> commands;
+  commands.reserve(prefix.ground.size());
+  for (const std::size_t i : prefix.ground) commands.push_back(prefix.ordered[i]);
+  groundScreen.clear();
+  return tessellateGroundOnScreen(commands, camera, viewport, *fonts, groundWorld, groundScreen);
 }
 
 void Renderer::Gpu::drawLit(const CameraView& camera) {
@@ -270,18 +311,33 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   appendPlayerNumbers(frame, camera, viewport, labels);
   appendHud(frame, viewport, *g.fonts, labels);
   const GroundPrefix prefix = findGroundPrefix(overlays);
-  const BackgroundPlan plan = g.planBackground(vp, prefix);
+  // With the CPU compositor the ground overlays are blended on the CPU over the pixels that
+  // are still bare field after GL drew everything else (ScreenCompositor::OnFieldOnly): the
+  // frame a baked background gives, for the price of the pixels they cover instead of
+  // llvmpipe's set-up and fill of every thin line (docs/rendering.md). Nothing is baked then.
+  const bool groundCapable = options_.cpuScreenOverlays && !options_.msaa;
+  if (g.fieldAlphaZero != groundCapable) {
+    g.fieldAlphaZero = groundCapable;
+    g.backgroundSaved = false;  // saved with the other alpha
+  }
+  const BackgroundPlan plan = g.planBackground(vp, groundCapable ? GroundPrefix{} : prefix);
   g.prepareGround(prefix, plan, camera, viewport);
+  const bool cpuGround =
+      groundCapable && !prefix.ground.empty() && g.tessellateGround(prefix, camera, viewport);
   g.overlays.clear();
   g.labels.clear();
-  tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts, g.overlays);
+  tessellateCommands(afterBackground(prefix, cpuGround ? prefix.ground.size() : plan.baked), camera,
+                     viewport, *g.fonts, g.overlays);
   tessellateOverlays(labels, camera, viewport, *g.fonts, g.labels);
   // Decided before the upload: the CPU compositor's screen vertices need not go to GL.
   const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
                          canCompositeScreenRanges(g.overlays, *g.fonts);
   lastScreenOnCpu_ = cpuScreen;
   g.overlayStream.upload(g.overlays, !cpuScreen);
-  g.labelStream.upload(g.labels);
+  // The labels go to the CPU too then, after the ground overlays: drawn by GL before them,
+  // their translucent edges would hide the ground overlays under them from the CPU.
+  const bool cpuLabels = cpuScreen && canCompositeScreenRanges(g.labels, *g.fonts);
+  g.labelStream.upload(g.labels, !cpuLabels);
 
   g.framebuffer.bindForDrawing();
   glDisable(GL_CULL_FACE);
@@ -298,14 +354,23 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.netsStream.draw(g.nets, Space::World, g.unlit, vp);
   g.overlayStream.draw(g.overlays, Space::World, g.unlit, vp);
   glDisable(GL_DEPTH_TEST);
-  g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
+  if (!cpuLabels) g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
   if (!cpuScreen) g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
   glDepthMask(GL_TRUE);
-  if (cpuScreen) {
-    g.screenTiles.beginFrame(options_.width, options_.height);
-    ScreenCompositor compositor(g.overlays, *g.fonts, &g.screenTiles);
-    g.framebuffer.readInto(
-        out, [&](Image& image, int begin, int end) { compositor.drawRows(image, begin, end); });
+  if (groundCapable || cpuScreen) {
+    if (cpuScreen) g.screenTiles.beginFrame(options_.width, options_.height);
+    if (cpuLabels) g.labelTiles.beginFrame(options_.width, options_.height);
+    ScreenCompositor screenPass(g.overlays, *g.fonts, &g.screenTiles);
+    ScreenCompositor labelPass(g.labels, *g.fonts, &g.labelTiles);
+    // No tile cache: a match's ground overlays change nearly every frame, and its misses cost
+    // more than its hits save (measured on a replay, docs/performance.md).
+    ScreenCompositor groundPass(g.groundScreen, *g.fonts, nullptr, ScreenCompositor::OnFieldOnly{});
+    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
+      if (cpuGround) groundPass.drawRows(image, begin, end);
+      if (cpuLabels) labelPass.drawRows(image, begin, end);
+      if (cpuScreen) screenPass.drawRows(image, begin, end);
+      makeOpaque(image, begin, end);
+    });
   } else {
     g.framebuffer.readInto(out);
   }

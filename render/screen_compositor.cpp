@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -159,40 +160,73 @@ struct FixedPoint {
   std::int64_t x, y;
 };
 
-std::int64_t ceilDiv(std::int64_t a, std::int64_t b) {
-  return -floorDiv(-a, b);
-}
-
 // Pixels [begin, end) of a row; empty when begin >= end.
 struct Span {
   std::int64_t begin, end;
 };
 
+// floor(n / d) and its remainder for d > 0, kept exact while n grows by a fixed step per row:
+// a long thin triangle (a line's ribbon) costs one division per edge, not one per row.
+class SteppedQuotient {
+ public:
+  SteppedQuotient() = default;
+  SteppedQuotient(std::int64_t n, std::int64_t step, std::int64_t d)
+      : q_(floorDiv(n, d)), r_(n - q_ * d), dq_(floorDiv(step, d)), dr_(step - dq_ * d), d_(d) {}
+  [[nodiscard]] std::int64_t quotient() const { return q_; }
+  void next() {
+    q_ += dq_;
+    r_ += dr_;
+    if (r_ >= d_) {
+      r_ -= d_;
+      ++q_;
+    }
+  }
+
+ private:
+  std::int64_t q_ = 0, r_ = 0, dq_ = 0, dr_ = 0, d_ = 1;
+};
+
 // Edge a->b, interior on its positive side; a pixel centre exactly on it belongs to the
 // triangle when the edge is a left edge or a bottom one: llvmpipe's top-left rule in GL's
 // window coordinates, whose y runs up (measured: a rectangle from y 30.5 to 42.5 covers rows
-// 31..42 of the image).
-struct Edge {
-  std::int64_t dx, dy, c;
-  bool inclusive;
-  Edge(FixedPoint a, FixedPoint b)
-      : dx(b.x - a.x),
-        dy(b.y - a.y),
-        c(-(dx * a.y - dy * a.x)),
-        inclusive(dy < 0 || (dy == 0 && dx < 0)) {}
-  // The pixels of row `py` whose centres this edge covers, narrowing `span`. The edge
-  // function at pixel px's centre is A * px + B, so its bound is one exact integer division.
-  void clip(std::int64_t py, Span& span) const {
-    const std::int64_t cy = py * kSubpixel + kHalfPixel;
-    const std::int64_t a = -dy * kSubpixel, b = dx * cy - dy * kHalfPixel + c;
-    if (a > 0) {
-      span.begin = std::max(span.begin, inclusive ? ceilDiv(-b, a) : floorDiv(-b, a) + 1);
-    } else if (a < 0) {
-      span.end = std::min(span.end, inclusive ? floorDiv(b, -a) + 1 : ceilDiv(b, -a));
-    } else if (b < 0 || (b == 0 && !inclusive)) {
+// 31..42 of the image). It walks down the rows from `py0`, one row per next().
+class Edge {
+ public:
+  Edge(FixedPoint a, FixedPoint b, std::int64_t py0) {
+    const std::int64_t dx = b.x - a.x, dy = b.y - a.y, c = -(dx * a.y - dy * a.x);
+    const bool inclusive = dy < 0 || (dy == 0 && dx < 0);
+    // The edge function at pixel px's centre on row py is A * px + B(py), B growing by
+    // dx * kSubpixel a row, so the row's bound is floor(+-B / |A|) plus a constant.
+    a_ = -dy * kSubpixel;
+    b_ = dx * (py0 * kSubpixel + kHalfPixel) - dy * kHalfPixel + c;
+    step_ = dx * kSubpixel;
+    inclusive_ = inclusive;
+    if (a_ == 0) return;
+    // a > 0 bounds the start: inclusive ceil(-B / A) = -floor(B / A), else floor(-B / A) + 1;
+    // a < 0 the end: inclusive floor(B / -A) + 1, else ceil(B / -A) = -floor(-B / -A).
+    const std::int64_t sign = inclusive ? 1 : -1;
+    quotient_ = SteppedQuotient(sign * b_, sign * step_, a_ > 0 ? a_ : -a_);
+  }
+  // Narrows `span` to the pixels of the current row whose centres this edge covers.
+  void clip(Span& span) const {
+    const std::int64_t q = quotient_.quotient();
+    if (a_ > 0) {
+      span.begin = std::max(span.begin, inclusive_ ? -q : q + 1);
+    } else if (a_ < 0) {
+      span.end = std::min(span.end, inclusive_ ? q + 1 : -q);
+    } else if (b_ < 0 || (b_ == 0 && !inclusive_)) {
       span.end = span.begin;
     }
   }
+  void next() {
+    b_ += step_;
+    if (a_ != 0) quotient_.next();
+  }
+
+ private:
+  std::int64_t a_ = 0, b_ = 0, step_ = 0;
+  bool inclusive_ = false;
+  SteppedQuotient quotient_;
 };
 
 // One colour blended over a run of pixels through the fill tables.
@@ -205,14 +239,25 @@ void blendSpan(std::uint8_t* p, std::int64_t count, const Tables::Fill& fill) {
   }
 }
 
+// blendSpan over the pixels that are still bare field: the renderer draws sky, grass and
+// markings with alpha 0 and everything after them with alpha above 0, and the ground overlays
+// blend colour only, so a pixel stays field for every later ground overlay too.
+void blendSpanOnField(std::uint8_t* p, std::int64_t count, const Tables::Fill& fill) {
+  for (std::int64_t i = 0; i < count; ++i, p += 4) {
+    if (p[3] != 0) continue;
+    p[0] = fill[0][p[0]];
+    p[1] = fill[1][p[1]];
+    p[2] = fill[2][p[2]];
+  }
+}
+
 void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVertex& vc,
-                  Tables& tables, Rows rows, Image& image) {
+                  Tables& tables, Rows rows, Image& image, bool onFieldOnly = false) {
   if (outsideRows(std::min({va.y, vb.y, vc.y}), std::max({va.y, vb.y, vc.y}), rows)) return;
   FixedPoint a{snap(va.x), snap(va.y)}, b{snap(vb.x), snap(vb.y)}, c{snap(vc.x), snap(vc.y)};
   const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   if (area == 0) return;  // degenerate: GL draws nothing
   if (area < 0) std::swap(b, c);
-  const Edge e0(a, b), e1(b, c), e2(c, a);
   const std::int64_t minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
   const std::int64_t minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
   const std::int64_t px0 = std::max<std::int64_t>(0, firstPixelFrom(minX));
@@ -220,16 +265,24 @@ void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVerte
   const std::int64_t py0 = std::max<std::int64_t>(rows.begin, firstPixelFrom(minY));
   const std::int64_t py1 = std::min<std::int64_t>(rows.end, firstPixelFrom(maxY) + 1);
   if (py0 >= py1 || toUnorm8(va.a) == 0) return;  // src * 0 + dst * 1 = dst
+  Edge e0(a, b, py0), e1(b, c, py0), e2(c, a, py0);
   const Tables::Fill& fill = tables.fill(va);
   for (std::int64_t py = py0; py < py1; ++py) {
     Span span{px0, px1};
-    e0.clip(py, span);
-    e1.clip(py, span);
-    e2.clip(py, span);
+    e0.clip(span);
+    e1.clip(span);
+    e2.clip(span);
+    e0.next();
+    e1.next();
+    e2.next();
     if (span.begin >= span.end) continue;
-    blendSpan(
-        image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py)),
-        span.end - span.begin, fill);
+    std::uint8_t* first =
+        image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py));
+    if (onFieldOnly) {
+      blendSpanOnField(first, span.end - span.begin, fill);
+    } else {
+      blendSpan(first, span.end - span.begin, fill);
+    }
   }
 }
 
@@ -311,6 +364,12 @@ ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fo
   }
 }
 
+ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
+                                   ScreenTileCache* cache, OnFieldOnly /*tag*/)
+    : ScreenCompositor(batch, fonts, cache) {
+  onFieldOnly_ = true;
+}
+
 ScreenCompositor::~ScreenCompositor() = default;
 
 void ScreenCompositor::appendKey(const Primitive& p, ScreenTileCache::Key& key) {
@@ -335,7 +394,7 @@ void ScreenCompositor::drawPrimitive(const Primitive& p, Image& image, int rowBe
   if (p.atlas != nullptr) {
     drawGlyphQuad(p.v, *p.atlas, *tables_, rows, image);
   } else {
-    drawTriangle(p.v[0], p.v[1], p.v[2], *tables_, rows, image);
+    drawTriangle(p.v[0], p.v[1], p.v[2], *tables_, rows, image, onFieldOnly_);
   }
 }
 

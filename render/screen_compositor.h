@@ -42,6 +42,13 @@ class ScreenCompositor {
   // whose primitives and underlying pixels did not change (render/screen_tiles.h).
   ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
                    ScreenTileCache* cache = nullptr);
+  // Drawing only on the pixels whose alpha is still 0, and leaving it 0: the ground overlays,
+  // under whatever GL drew over the field after the renderer drew sky, grass and markings
+  // with alpha 0 (players, ball, goals and nets all write alpha), as if they had been drawn
+  // on the grass before them. The renderer then sets every alpha to 255.
+  struct OnFieldOnly {};
+  ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts, ScreenTileCache* cache,
+                   OnFieldOnly tag);
   ~ScreenCompositor();
   ScreenCompositor(const ScreenCompositor&) = delete;
   ScreenCompositor& operator=(const ScreenCompositor&) = delete;
@@ -74,6 +81,7 @@ class ScreenCompositor {
   // 1,500 quads of tests per 720p frame).
   std::vector<std::vector<std::uint32_t>> buckets_;
   std::vector<std::uint32_t> merged_;  // a call spanning buckets: their union, in order
+  bool onFieldOnly_ = false;
 };
 
 }  // namespace scorpius::render

@@ -1,8 +1,9 @@
-// Ground overlays baked into the still-camera background (render/ground_overlays.h): which
-// commands form the ground prefix, and what the renderer draws once they are baked: the same
-// overlay pixels as drawing them after the players, except that players stand over them and
-// that lines at grazing angles are whole (no depth fight with the grass); a change of any
-// ground command is drawn at once.
+// Ground overlays baked into the still-camera background (render/ground_overlays.h) when GL
+// draws them (RenderOptions::cpuScreenOverlays off, or msaa): which commands form the ground
+// prefix, and what the renderer draws once they are baked: the same overlay pixels as drawing
+// them after the players, except that players stand over them and that lines at grazing
+// angles are whole (no depth fight with the grass); a change of any ground command is drawn
+// at once. The CPU's ground overlays, the default, are tested in cpu_ground_test.cpp.
 
 #include <gtest/gtest.h>
 
@@ -16,8 +17,14 @@ namespace {
 
 using testing::overlaySampler;
 using testing::sphereKickOff;
-using testing::testRenderOptions;
 using V = Eigen::Vector3d;
+
+// The GL path, which bakes: the CPU path (the default) never does.
+RenderOptions testRenderOptions(CameraKind camera) {
+  RenderOptions options = testing::testRenderOptions(camera);
+  options.cpuScreenOverlays = false;
+  return options;
+}
 
 DrawList mixedList() {
   DrawList list;
