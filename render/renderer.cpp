@@ -134,6 +134,7 @@ struct Renderer::Gpu {
 
   void rebuildField(const FieldGeometry& field);
   BackgroundPlan planBackground(const Eigen::Matrix4f& vp, const GroundPrefix& prefix) const;
+  BackgroundPlan planCpuBackground(const Eigen::Matrix4f& vp, const GroundPrefix& prefix) const;
   void prepareGround(const GroundPrefix& prefix, const BackgroundPlan& plan,
                      const CameraView& camera, const Viewport& viewport);
   Status drawBackground(const Eigen::Matrix4f& vp, const BackgroundPlan& plan,
@@ -166,6 +167,22 @@ BackgroundPlan Renderer::Gpu::planBackground(const Eigen::Matrix4f& vp,
                          commonGroundCount(prefix, savedGround) == savedGround.size();
   if (savedFits) return {true, savedGround.size(), false};
   return {false, stable, sameView};
+}
+
+// With the CPU's ground overlays: a background with every ground overlay baked when all of
+// them held still since the last frame (a paused match, a still decision state: one copy of
+// the saved frame then, not a CPU pass per frame), else the bare field they are drawn on.
+BackgroundPlan Renderer::Gpu::planCpuBackground(const Eigen::Matrix4f& vp,
+                                                const GroundPrefix& prefix) const {
+  const bool sameView = vp == lastView;
+  const std::size_t count = prefix.ground.size();
+  const bool allStill = sameView && count > 0 && lastGround.size() == count &&
+                        commonGroundCount(prefix, lastGround) == count;
+  const std::size_t baked = allStill ? count : 0;
+  const bool savedFits = backgroundSaved && vp == backgroundView && savedGround.size() == baked &&
+                         commonGroundCount(prefix, savedGround) == baked;
+  if (savedFits) return {true, baked, false};
+  return {false, baked, sameView};
 }
 
 // Remembers this frame's ground prefix for the next one and tessellates the part to bake.
@@ -314,16 +331,18 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   // With the CPU compositor the ground overlays are blended on the CPU over the pixels that
   // are still bare field after GL drew everything else (ScreenCompositor::OnFieldOnly): the
   // frame a baked background gives, for the price of the pixels they cover instead of
-  // llvmpipe's set-up and fill of every thin line (docs/rendering.md). Nothing is baked then.
+  // llvmpipe's set-up and fill of every thin line (docs/rendering.md). Only ground overlays
+  // that all held still are baked then (planCpuBackground).
   const bool groundCapable = options_.cpuScreenOverlays && !options_.msaa;
   if (g.fieldAlphaZero != groundCapable) {
     g.fieldAlphaZero = groundCapable;
     g.backgroundSaved = false;  // saved with the other alpha
   }
-  const BackgroundPlan plan = g.planBackground(vp, groundCapable ? GroundPrefix{} : prefix);
+  const BackgroundPlan plan =
+      groundCapable ? g.planCpuBackground(vp, prefix) : g.planBackground(vp, prefix);
   g.prepareGround(prefix, plan, camera, viewport);
-  const bool cpuGround =
-      groundCapable && !prefix.ground.empty() && g.tessellateGround(prefix, camera, viewport);
+  const bool cpuGround = groundCapable && plan.baked == 0 && !prefix.ground.empty() &&
+                         g.tessellateGround(prefix, camera, viewport);
   g.overlays.clear();
   g.labels.clear();
   tessellateCommands(afterBackground(prefix, cpuGround ? prefix.ground.size() : plan.baked), camera,
