@@ -3,7 +3,8 @@
 // field after GL drew everything else. Checked against llvmpipe drawing the same lists (the
 // GL path, cpuScreenOverlays off): filled shapes cover the same pixels, lines the pixels of
 // GL's wide lines but for their ends and ties, players stand over the overlays as over baked
-// ones, frames stay opaque, and a ground shape GL would have to clip goes back to GL whole.
+// ones, frames stay opaque, a ground shape GL would have to clip goes back to GL whole, and
+// ground overlays that hold still are baked as on the GL path.
 
 #include <gtest/gtest.h>
 
@@ -34,13 +35,16 @@ Image renderOnce(Renderer& renderer, const Frame& frame, const DrawList& list) {
   return image.ok() ? *image : Image{};
 }
 
-int differingPixels(const Image& a, const Image& b) {
+// Pixels whose colour differs by more than `tolerance` levels in some channel.
+int differingPixels(const Image& a, const Image& b, int tolerance = 0) {
   int n = 0;
   for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
-    if (!std::equal(a.rgba.begin() + static_cast<std::ptrdiff_t>(i),
-                    a.rgba.begin() + static_cast<std::ptrdiff_t>(i + 3),
-                    b.rgba.begin() + static_cast<std::ptrdiff_t>(i)))
-      ++n;
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (std::abs(a.rgba[i + c] - b.rgba[i + c]) > tolerance) {
+        ++n;
+        break;
+      }
+    }
   }
   return n;
 }
@@ -172,6 +176,28 @@ TEST(CpuGround, AShapeBehindTheCameraIsLeftToGl) {
   const Image onCpu = renderOnce(*cpu, frame, list);
   const Image onGl = renderOnce(*gl, frame, list);
   EXPECT_EQ(onCpu.rgba, onGl.rgba);
+}
+
+// Ground overlays that all held still since the last frame are baked by GL into the still
+// camera's background and copied from then on; the first change goes back to the CPU, giving
+// the frame a fresh renderer gives.
+TEST(CpuGround, StillGroundIsBakedAndAChangeGoesBackToTheCpu) {
+  const auto renderer = makeRenderer(CameraKind::Broadcast, true);
+  const auto fresh = makeRenderer(CameraKind::Broadcast, true);
+  ASSERT_TRUE(renderer && fresh);
+  const Frame frame = sphereKickOff();
+  const Image first = renderOnce(*renderer, frame, filledGround());   // on the CPU
+  const Image baked = renderOnce(*renderer, frame, filledGround());   // baked and saved
+  const Image copied = renderOnce(*renderer, frame, filledGround());  // copied
+  EXPECT_EQ(baked.rgba, copied.rgba);
+  // Filled shapes cover the same pixels both ways; far from the camera GL's perspective
+  // interpolation of a constant vertex colour can round it one level apart.
+  EXPECT_LE(differingPixels(first, baked, 1), 20);
+  DrawList moved = filledGround();
+  moved.addDisc(V(-9.0, 2.0, 0), 0.8, {1.0f, 0.5f, 0.0f, 0.6f});
+  const Image changed = renderOnce(*renderer, frame, moved);
+  EXPECT_EQ(changed.rgba, renderOnce(*fresh, frame, moved).rgba);
+  EXPECT_NE(changed.rgba, copied.rgba);
 }
 
 TEST(CpuGround, GroundOnScreenRefusesAVertexBehindTheCamera) {
