@@ -23,8 +23,9 @@ struct RenderOptions {
   bool msaa = false;  // 4x through a multisample FBO, about 3.7x the render time
   // Screen-space overlays (panels, legend, every label's glyphs) blended on the CPU into the
   // read-back image, the same pixels GL draws (render/screen_compositor.h) at a fraction of
-  // llvmpipe's fill cost. Off: drawn by GL (also with msaa, whose edges the CPU does not
-  // antialias).
+  // llvmpipe's fill cost; so are the ground overlays (under players, ball, goals and nets),
+  // the player numbers and the HUD (docs/rendering.md, step 4). Off: drawn by GL (also with
+  // msaa, whose edges the CPU does not antialias).
   bool cpuScreenOverlays = true;
   std::filesystem::path assetDir;                                      // holds models/*.obj
   std::filesystem::path fontDir = "/usr/share/fonts/truetype/dejavu";  // fonts-dejavu-core
