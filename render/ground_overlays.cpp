@@ -91,6 +91,13 @@ std::size_t commonGroundCount(const GroundPrefix& prefix, const std::vector<Draw
   return k;
 }
 
+std::vector<const DrawCmd*> groundCommands(const GroundPrefix& prefix, std::size_t count) {
+  std::vector<const DrawCmd*> commands;
+  commands.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) commands.push_back(prefix.ordered[prefix.ground[k]]);
+  return commands;
+}
+
 std::vector<DrawCmd> groundCopies(const GroundPrefix& prefix, std::size_t count) {
   std::vector<DrawCmd> copies;
   copies.reserve(count);

@@ -30,6 +30,9 @@ bool sameDrawing(const DrawCmd& a, const DrawCmd& b);
 // How many leading ground commands of `prefix` equal `previous`, one for one.
 std::size_t commonGroundCount(const GroundPrefix& prefix, const std::vector<DrawCmd>& previous);
 
+// The first `count` ground commands of `prefix`, in draw order.
+std::vector<const DrawCmd*> groundCommands(const GroundPrefix& prefix, std::size_t count);
+
 // Copies of the first `count` ground commands of `prefix`.
 std::vector<DrawCmd> groundCopies(const GroundPrefix& prefix, std::size_t count);
 

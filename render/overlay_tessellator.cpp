@@ -190,13 +190,24 @@ struct Tessellator {
 
 }  // namespace
 
-std::optional<Eigen::Vector2f> projectToScreen(const CameraView& camera, const Viewport& viewport,
-                                               const Eigen::Vector3f& world) {
-  const Eigen::Vector4f clip = camera.viewProjection() * world.homogeneous();
-  if (clip.w() <= 1e-6f) return std::nullopt;
+namespace {
+
+// World to pixels (top-left origin) through `vp`, in the float steps GL takes; nullopt behind
+// the camera (or for a NaN w).
+std::optional<Eigen::Vector2f> projectWith(const Eigen::Matrix4f& vp, const Viewport& viewport,
+                                           const Eigen::Vector3f& world) {
+  const Eigen::Vector4f clip = vp * world.homogeneous();
+  if (!(clip.w() > 1e-6f)) return std::nullopt;
   const float x = clip.x() / clip.w(), y = clip.y() / clip.w();
   return Eigen::Vector2f((x + 1.0f) * 0.5f * static_cast<float>(viewport.width),
                          (1.0f - y) * 0.5f * static_cast<float>(viewport.height));
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2f> projectToScreen(const CameraView& camera, const Viewport& viewport,
+                                               const Eigen::Vector3f& world) {
+  return projectWith(camera.viewProjection(), viewport, world);
 }
 
 void tessellateOverlays(const DrawList& list, const CameraView& camera, const Viewport& viewport,
@@ -251,12 +262,12 @@ bool tessellateGroundOnScreen(const std::vector<const DrawCmd*>& ground, const C
     for (GLsizei i = 0; i < range.count; ++i) {
       const UnlitVertex& v =
           world[static_cast<std::size_t>(range.first) + static_cast<std::size_t>(i)];
-      const Eigen::Vector4f clip = vp * Eigen::Vector4f(v.x, v.y, v.z, 1.0f);
-      if (!(clip.w() > 1e-6f)) return false;  // behind the camera: GL clips, we do not
-      const float x = (clip.x() / clip.w() + 1.0f) * 0.5f * static_cast<float>(viewport.width);
-      const float y = (1.0f - clip.y() / clip.w()) * 0.5f * static_cast<float>(viewport.height);
-      if (!(std::abs(x) < kMaxProjected_px && std::abs(y) < kMaxProjected_px)) return false;
-      out.add(Eigen::Vector3f(x, y, 0.0f), Rgba{v.r, v.g, v.b, v.a});
+      const auto p = projectWith(vp, viewport, Eigen::Vector3f(v.x, v.y, v.z));
+      if (!p) return false;  // behind the camera: GL clips, we do not
+      if (!(std::abs(p->x()) < kMaxProjected_px && std::abs(p->y()) < kMaxProjected_px)) {
+        return false;
+      }
+      out.add(Eigen::Vector3f(p->x(), p->y(), 0.0f), Rgba{v.r, v.g, v.b, v.a});
     }
   }
   return true;

@@ -193,11 +193,8 @@ void Renderer::Gpu::prepareGround(const GroundPrefix& prefix, const BackgroundPl
     lastGround = groundCopies(prefix, prefix.ground.size());
   }
   if (plan.restore || plan.baked == 0) return;
-  std::vector<const DrawCmd*> baked;
-  baked.reserve(plan.baked);
-  for (std::size_t k = 0; k < plan.baked; ++k) baked.push_back(prefix.ordered[prefix.ground[k]]);
   ground.clear();
-  tessellateCommands(baked, camera, viewport, *fonts, ground);
+  tessellateCommands(groundCommands(prefix, plan.baked), camera, viewport, *fonts, ground);
   groundStream.upload(ground);
 }
 
@@ -237,11 +234,9 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const Background
 
 bool Renderer::Gpu::tessellateGround(const GroundPrefix& prefix, const CameraView& camera,
                                      const Viewport& viewport) {
-  std::vector<const DrawCmd*> commands;
-  commands.reserve(prefix.ground.size());
-  for (const std::size_t i : prefix.ground) commands.push_back(prefix.ordered[i]);
   groundScreen.clear();
-  return tessellateGroundOnScreen(commands, camera, viewport, *fonts, groundWorld, groundScreen);
+  return tessellateGroundOnScreen(groundCommands(prefix, prefix.ground.size()), camera, viewport,
+                                  *fonts, groundWorld, groundScreen);
 }
 
 void Renderer::Gpu::drawLit(const CameraView& camera) {
