@@ -17,7 +17,7 @@ scorpius_library(render_io
 scorpius_library(render
   SOURCES osmesa_context.cpp gl_program.cpp gl_framebuffer.cpp mesh_library.cpp
           vertex_batch.cpp font_atlas.cpp overlay_tessellator.cpp field_mesh.cpp
-          scene_instances.cpp scene_labels.cpp screen_compositor.cpp screen_tiles.cpp
+          scene_instances.cpp scene_labels.cpp screen_compositor.cpp convex_fan.cpp screen_tiles.cpp
           ground_overlays.cpp
           renderer.cpp
   PUBLIC_DEPS soccer render_draw_list render_io Eigen3::Eigen

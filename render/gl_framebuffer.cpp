@@ -114,7 +114,6 @@ void GlFramebuffer::readInto(Image& out, const std::function<void(Image&, int, i
   out.width = width_;
   out.height = height_;
   out.rgba.resize(scratch_.size());
-  constexpr int kBandRows = 16;  // 80 KiB at 1280 px: stays in L2 until drawn over
   for (int band = 0; band < height_; band += kBandRows) {
     const int end = std::min(height_, band + kBandRows);
     for (int y = band; y < end; ++y) {  // GL rows run bottom-up; Image rows top-down

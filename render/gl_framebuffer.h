@@ -14,6 +14,9 @@ namespace scorpius::render {
 
 class GlFramebuffer {
  public:
+  // readInto hands the rows over in bands of this many (80 KiB at 1280 px: they stay in L2
+  // until drawn over).
+  static constexpr int kBandRows = 16;
   static Result<GlFramebuffer> create(int width, int height, bool msaa);
   ~GlFramebuffer();
   GlFramebuffer(GlFramebuffer&& other) noexcept;

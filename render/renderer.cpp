@@ -27,6 +27,8 @@ namespace scorpius::render {
 namespace {
 
 constexpr int kContextSize_px = 16;  // the context's own framebuffer is never drawn into
+constexpr int kReadBandRows = GlFramebuffer::kBandRows;
+constexpr int kGroundChunkRows = 8 * kReadBandRows;
 
 bool sameField(const FieldGeometry& a, const FieldGeometry& b) {
   return a.length_m == b.length_m && a.width_m == b.width_m && a.goalWidth_m == b.goalWidth_m &&
@@ -379,11 +381,25 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
     // No tile cache: a match's ground overlays change nearly every frame, and its misses cost
     // more than its hits save (measured on a replay, docs/performance.md).
     ScreenCompositor groundPass(g.groundScreen, *g.fonts, nullptr, ScreenCompositor::OnFieldOnly{});
-    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
-      if (cpuGround) groundPass.drawRows(image, begin, end);
+    const auto finishBand = [&](Image& image, int begin, int end) {
       if (cpuLabels) labelPass.drawRows(image, begin, end);
       if (cpuScreen) screenPass.drawRows(image, begin, end);
       makeOpaque(image, begin, end);
+    };
+    // The ground pass takes the bands read back eight at a time: a triangle pays its edges'
+    // set-up (six divisions) once per call that reaches it, and a ground frame has some 2 000
+    // triangles, most of them taller than a band; 128 rows (640 KiB at 1280 px) stay in L2.
+    int groundDone = 0;
+    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
+      if (!cpuGround) {
+        finishBand(image, begin, end);
+        return;
+      }
+      if (end - groundDone < kGroundChunkRows && end < image.height) return;
+      groundPass.drawRows(image, groundDone, end);
+      for (int band = groundDone; band < end; band += kReadBandRows)
+        finishBand(image, band, std::min(end, band + kReadBandRows));
+      groundDone = end;
     });
   } else {
     g.framebuffer.readInto(out);

@@ -41,22 +41,18 @@ inline Source8 sourceOf(const UnlitVertex& v) {
   return {toUnorm8(v.r), toUnorm8(v.g), toUnorm8(v.b)};
 }
 
-// Per-colour look-up tables: the blend of a constant colour as one result per destination
-// value and channel, so a pixel is four look-ups instead of eight multiplications; and a
-// glyph colour's alpha per coverage texel. Built once per colour; a renderer keeps them
-// across frames (the overlays use a few dozen colours), bounded by kMaxEntries.
+// Per-alpha look-up tables of the glyphs: a glyph colour's alpha per coverage texel. Built
+// once per alpha; a renderer keeps them across frames (the overlays use a few dozen colours),
+// bounded by kMaxEntries. (Filled triangles need no table: render/span_blend.h.)
 struct Tables {
-  using Fill = std::array<std::array<std::uint8_t, 256>, 4>;
   using Alpha = std::array<std::uint8_t, 256>;
   static constexpr std::size_t kMaxEntries = 256;
-  std::vector<std::pair<UnlitVertex, Fill>> fills;
   std::vector<std::pair<float, Alpha>> alphas;
 
-  // The references returned are used within one primitive's drawing: a later call may grow
-  // the vectors and move them.
-  const Fill& fill(const UnlitVertex& v);
+  // The reference returned is used within one primitive's drawing: a later call may grow the
+  // vector and move it.
   const Alpha& glyphAlpha(float alpha);
-  // Between frames: forgets every table when a run of new colours filled them up.
+  // Between frames: forgets every table when a run of new alphas filled them up.
   void trim();
 };
 

@@ -6,31 +6,38 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <span>
 #include <utility>
 #include <vector>
+
+#include "render/convex_fan.h"
+#include "render/raster_edges.h"
+#include "render/span_blend.h"
 
 namespace scorpius::render {
 namespace {
 
+using blend::blendSpan;
+using blend::blendSpanOnField;
 using blend::mul255;
 using blend::sameColour;
 using blend::Source8;
 using blend::sourceOf;
+using blend::SpanColour;
+using blend::spanColourOf;
 using blend::Tables;
 using blend::toUnorm8;
-
-// llvmpipe's rasteriser works on vertices snapped to 1/256 px (FIXED_ORDER 8).
-constexpr std::int64_t kSubpixel = 256;
-constexpr std::int64_t kHalfPixel = kSubpixel / 2;
-
-std::int64_t snap(float v) {
-  return static_cast<std::int64_t>(std::llround(static_cast<double>(v) * kSubpixel));
-}
-
-// Floor division for the fixed-point grid (C++ division truncates towards zero).
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
-  return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0);
-}
+using raster::Edge;
+using raster::firstPixelAfter;
+using raster::firstPixelFrom;
+using raster::FixedPoint;
+using raster::floorDiv;
+using raster::kHalfPixel;
+using raster::kSubpixel;
+using raster::outsideRows;
+using raster::Rows;
+using raster::snap;
+using raster::Span;
 
 // glBlendFuncSeparate(SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ONE, ONE_MINUS_SRC_ALPHA) on one pixel.
 void blendPixel(std::uint8_t* p, const Source8& s, unsigned a) {
@@ -64,46 +71,9 @@ bool isGlyphQuad(const UnlitVertex* q) {
          q[5].u == q[0].u && q[5].v == q[2].v && q[0].x < q[2].x && q[0].y < q[2].y;
 }
 
-// First pixel whose centre is at or after `edge` (fixed point).
-std::int64_t firstPixelFrom(std::int64_t edge) {
-  return floorDiv(edge - kHalfPixel + kSubpixel - 1, kSubpixel);
-}
-// First pixel whose centre is after `edge`.
-std::int64_t firstPixelAfter(std::int64_t edge) {
-  return floorDiv(edge - kHalfPixel, kSubpixel) + 1;
-}
-
-// Rows [begin, end) of the image being drawn: the frame is composited in bands of rows just
-// after each band is read back, while it is still in the cache.
-struct Rows {
-  std::int64_t begin, end;
-};
-
-// A cheap test before any set-up, as every band asks every primitive: true when no pixel
-// centre of rows [begin, end) can lie within [minY, maxY] (one pixel of margin for snapping).
-bool outsideRows(float minY, float maxY, Rows rows) {
-  return maxY < static_cast<float>(rows.begin) - 1.0f || minY > static_cast<float>(rows.end) + 1.0f;
-}
-
 }  // namespace
 
 namespace blend {
-
-const Tables::Fill& Tables::fill(const UnlitVertex& v) {
-  for (const auto& [key, table] : fills) {
-    if (sameColour(key, v)) return table;
-  }
-  const Source8 s = sourceOf(v);
-  const unsigned a = toUnorm8(v.a), keep = 255U - a;
-  const unsigned src[4] = {mul255(s.r, a), mul255(s.g, a), mul255(s.b, a), a};
-  Fill table{};
-  for (unsigned d = 0; d < 256; ++d) {
-    for (std::size_t c = 0; c < 4; ++c)
-      table[c][d] = static_cast<std::uint8_t>(std::min(255U, src[c] + mul255(d, keep)));
-  }
-  fills.emplace_back(v, table);
-  return fills.back().second;
-}
 
 const Tables::Alpha& Tables::glyphAlpha(float alpha) {
   for (const auto& [key, table] : alphas) {
@@ -119,7 +89,6 @@ const Tables::Alpha& Tables::glyphAlpha(float alpha) {
 }
 
 void Tables::trim() {
-  if (fills.size() > kMaxEntries) fills.clear();
   if (alphas.size() > kMaxEntries) alphas.clear();
 }
 
@@ -156,103 +125,8 @@ void drawGlyphQuad(const UnlitVertex* q, const FontAtlas::Coverage& atlas, Table
   }
 }
 
-struct FixedPoint {
-  std::int64_t x, y;
-};
-
-// Pixels [begin, end) of a row; empty when begin >= end.
-struct Span {
-  std::int64_t begin, end;
-};
-
-// floor(n / d) and its remainder for d > 0, kept exact while n grows by a fixed step per row:
-// a long thin triangle (a line's ribbon) costs one division per edge, not one per row.
-class SteppedQuotient {
- public:
-  SteppedQuotient() = default;
-  SteppedQuotient(std::int64_t n, std::int64_t step, std::int64_t d)
-      : q_(floorDiv(n, d)), r_(n - q_ * d), dq_(floorDiv(step, d)), dr_(step - dq_ * d), d_(d) {}
-  [[nodiscard]] std::int64_t quotient() const { return q_; }
-  void next() {
-    q_ += dq_;
-    r_ += dr_;
-    if (r_ >= d_) {
-      r_ -= d_;
-      ++q_;
-    }
-  }
-
- private:
-  std::int64_t q_ = 0, r_ = 0, dq_ = 0, dr_ = 0, d_ = 1;
-};
-
-// Edge a->b, interior on its positive side; a pixel centre exactly on it belongs to the
-// triangle when the edge is a left edge or a bottom one: llvmpipe's top-left rule in GL's
-// window coordinates, whose y runs up (measured: a rectangle from y 30.5 to 42.5 covers rows
-// 31..42 of the image). It walks down the rows from `py0`, one row per next().
-class Edge {
- public:
-  Edge(FixedPoint a, FixedPoint b, std::int64_t py0) {
-    const std::int64_t dx = b.x - a.x, dy = b.y - a.y, c = -(dx * a.y - dy * a.x);
-    const bool inclusive = dy < 0 || (dy == 0 && dx < 0);
-    // The edge function at pixel px's centre on row py is A * px + B(py), B growing by
-    // dx * kSubpixel a row, so the row's bound is floor(+-B / |A|) plus a constant.
-    a_ = -dy * kSubpixel;
-    b_ = dx * (py0 * kSubpixel + kHalfPixel) - dy * kHalfPixel + c;
-    step_ = dx * kSubpixel;
-    inclusive_ = inclusive;
-    if (a_ == 0) return;
-    // a > 0 bounds the start: inclusive ceil(-B / A) = -floor(B / A), else floor(-B / A) + 1;
-    // a < 0 the end: inclusive floor(B / -A) + 1, else ceil(B / -A) = -floor(-B / -A).
-    const std::int64_t sign = inclusive ? 1 : -1;
-    quotient_ = SteppedQuotient(sign * b_, sign * step_, a_ > 0 ? a_ : -a_);
-  }
-  // Narrows `span` to the pixels of the current row whose centres this edge covers.
-  void clip(Span& span) const {
-    const std::int64_t q = quotient_.quotient();
-    if (a_ > 0) {
-      span.begin = std::max(span.begin, inclusive_ ? -q : q + 1);
-    } else if (a_ < 0) {
-      span.end = std::min(span.end, inclusive_ ? q + 1 : -q);
-    } else if (b_ < 0 || (b_ == 0 && !inclusive_)) {
-      span.end = span.begin;
-    }
-  }
-  void next() {
-    b_ += step_;
-    if (a_ != 0) quotient_.next();
-  }
-
- private:
-  std::int64_t a_ = 0, b_ = 0, step_ = 0;
-  bool inclusive_ = false;
-  SteppedQuotient quotient_;
-};
-
-// One colour blended over a run of pixels through the fill tables.
-void blendSpan(std::uint8_t* p, std::int64_t count, const Tables::Fill& fill) {
-  for (std::int64_t i = 0; i < count; ++i, p += 4) {
-    p[0] = fill[0][p[0]];
-    p[1] = fill[1][p[1]];
-    p[2] = fill[2][p[2]];
-    p[3] = fill[3][p[3]];
-  }
-}
-
-// blendSpan over the pixels that are still bare field: the renderer draws sky, grass and
-// markings with alpha 0 and everything after them with alpha above 0, and the ground overlays
-// blend colour only, so a pixel stays field for every later ground overlay too.
-void blendSpanOnField(std::uint8_t* p, std::int64_t count, const Tables::Fill& fill) {
-  for (std::int64_t i = 0; i < count; ++i, p += 4) {
-    if (p[3] != 0) continue;
-    p[0] = fill[0][p[0]];
-    p[1] = fill[1][p[1]];
-    p[2] = fill[2][p[2]];
-  }
-}
-
-void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVertex& vc,
-                  Tables& tables, Rows rows, Image& image, bool onFieldOnly = false) {
+void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVertex& vc, Rows rows,
+                  Image& image, bool onFieldOnly = false) {
   if (outsideRows(std::min({va.y, vb.y, vc.y}), std::max({va.y, vb.y, vc.y}), rows)) return;
   FixedPoint a{snap(va.x), snap(va.y)}, b{snap(vb.x), snap(vb.y)}, c{snap(vc.x), snap(vc.y)};
   const std::int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -266,7 +140,8 @@ void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVerte
   const std::int64_t py1 = std::min<std::int64_t>(rows.end, firstPixelFrom(maxY) + 1);
   if (py0 >= py1 || toUnorm8(va.a) == 0) return;  // src * 0 + dst * 1 = dst
   Edge e0(a, b, py0), e1(b, c, py0), e2(c, a, py0);
-  const Tables::Fill& fill = tables.fill(va);
+  const SpanColour colour = spanColourOf(va);
+  const std::uint8_t* const limit = image.rgba.data() + image.rgba.size();
   for (std::int64_t py = py0; py < py1; ++py) {
     Span span{px0, px1};
     e0.clip(span);
@@ -279,9 +154,9 @@ void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVerte
     std::uint8_t* first =
         image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py));
     if (onFieldOnly) {
-      blendSpanOnField(first, span.end - span.begin, fill);
+      blendSpanOnField(first, span.end - span.begin, limit, colour);
     } else {
-      blendSpan(first, span.end - span.begin, fill);
+      blendSpan(first, span.end - span.begin, limit, colour);
     }
   }
 }
@@ -340,6 +215,26 @@ std::pair<int, int> columnsOf(float minX, float maxX) {
 ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
                                    ScreenTileCache* cache)
     : tables_(cache != nullptr ? &cache->tables() : &ownTables_), cache_(cache) {
+  build(batch, fonts, false);
+}
+
+ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
+                                   ScreenTileCache* cache, OnFieldOnly /*tag*/)
+    : tables_(cache != nullptr ? &cache->tables() : &ownTables_), cache_(cache) {
+  onFieldOnly_ = true;
+  build(batch, fonts, cache == nullptr);
+}
+
+void ScreenCompositor::addPrimitive(const Primitive& p, float minY, float maxY) {
+  int first = 0, last = 0;
+  if (!bucketsOf(minY, maxY, first, last)) return;
+  if (buckets_.size() <= static_cast<std::size_t>(last)) buckets_.resize(last + 1);
+  const auto index = static_cast<std::uint32_t>(primitives_.size());
+  for (int b = first; b <= last; ++b) buckets_[b].push_back(index);
+  primitives_.push_back(p);
+}
+
+void ScreenCompositor::build(const VertexBatch& batch, const FontAtlas& fonts, bool mergeFans) {
   const auto& vertices = batch.vertices(Space::Screen);
   for (const DrawRange& range : batch.ranges()) {
     if (range.space != Space::Screen || range.count == 0) continue;
@@ -347,27 +242,34 @@ ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fo
     const FontAtlas::Coverage* atlas =
         range.texture != 0 ? fonts.coverageOf(range.texture) : nullptr;
     const int step = atlas != nullptr ? 6 : 3;
-    for (GLsizei i = 0; i + step <= range.count; i += step) {
+    for (GLsizei i = 0; i + step <= range.count;) {
       const UnlitVertex* p = v + i;
-      const float minY = atlas != nullptr ? p[0].y : std::min({p[0].y, p[1].y, p[2].y});
-      const float maxY = atlas != nullptr ? p[2].y : std::max({p[0].y, p[1].y, p[2].y});
-      int first = 0, last = 0;
-      if (!bucketsOf(minY, maxY, first, last)) continue;
-      if (buckets_.size() <= static_cast<std::size_t>(last)) buckets_.resize(last + 1);
-      const auto index = static_cast<std::uint32_t>(primitives_.size());
-      for (int b = first; b <= last; ++b) buckets_[b].push_back(index);
-      const auto [x0, x1] = atlas != nullptr ? columnsOf(p[0].x, p[2].x)
-                                             : columnsOf(std::min({p[0].x, p[1].x, p[2].x}),
-                                                         std::max({p[0].x, p[1].x, p[2].x}));
-      primitives_.push_back({p, atlas, x0, x1});
+      if (atlas != nullptr) {
+        const auto [x0, x1] = columnsOf(p[0].x, p[2].x);
+        addPrimitive({p, atlas, x0, x1}, p[0].y, p[2].y);
+        i += step;
+        continue;
+      }
+      const std::size_t fan =
+          mergeFans ? fanLength(p, static_cast<std::size_t>(range.count - i) / 3) : 1;
+      const auto pointsBefore = static_cast<std::uint32_t>(polygonPoints_.size());
+      const bool merged = fan > 1 && appendFanPolygon(p, fan, polygonPoints_);
+      const std::size_t triangles = merged ? fan : 1;
+      float minX = p[0].x, maxX = p[0].x, minY = p[0].y, maxY = p[0].y;
+      for (std::size_t k = 0; k < 3 * triangles; ++k) {
+        minX = std::min(minX, p[k].x), maxX = std::max(maxX, p[k].x);
+        minY = std::min(minY, p[k].y), maxY = std::max(maxY, p[k].y);
+      }
+      const auto [x0, x1] = columnsOf(minX, maxX);
+      Primitive primitive{p, nullptr, x0, x1};
+      if (merged) {
+        primitive.polygonFirst = pointsBefore;
+        primitive.polygonSize = static_cast<std::uint32_t>(polygonPoints_.size()) - pointsBefore;
+      }
+      addPrimitive(primitive, minY, maxY);
+      i += static_cast<GLsizei>(3 * triangles);
     }
   }
-}
-
-ScreenCompositor::ScreenCompositor(const VertexBatch& batch, const FontAtlas& fonts,
-                                   ScreenTileCache* cache, OnFieldOnly /*tag*/)
-    : ScreenCompositor(batch, fonts, cache) {
-  onFieldOnly_ = true;
 }
 
 ScreenCompositor::~ScreenCompositor() = default;
@@ -394,7 +296,13 @@ void ScreenCompositor::drawPrimitive(const Primitive& p, Image& image, int rowBe
   if (p.atlas != nullptr) {
     drawGlyphQuad(p.v, *p.atlas, *tables_, rows, image);
   } else {
-    drawTriangle(p.v[0], p.v[1], p.v[2], *tables_, rows, image, onFieldOnly_);
+    if (p.polygonSize > 0) {
+      const std::span<const FixedPoint> polygon(polygonPoints_.data() + p.polygonFirst,
+                                                p.polygonSize);
+      drawConvexPolygon(polygon, spanColourOf(p.v[0]), rows, image, onFieldOnly_);
+    } else {
+      drawTriangle(p.v[0], p.v[1], p.v[2], rows, image, onFieldOnly_);
+    }
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include "render/font_atlas.h"
 #include "render/image.h"
+#include "render/raster_edges.h"
 #include "render/screen_blend.h"
 #include "render/screen_tiles.h"
 #include "render/vertex_batch.h"
@@ -56,15 +57,22 @@ class ScreenCompositor {
   // Draws rows [rowBegin, rowEnd) of every Screen range into `image`.
   void drawRows(Image& image, int rowBegin, int rowEnd);
 
-  // One glyph quad (atlas set) or one triangle of the Screen ranges, with the columns
-  // [x0, x1) its pixels may lie in (one pixel of margin for snapping).
+  // One glyph quad (atlas set), one triangle or, for the ground pass, one fan of triangles
+  // merged into a convex polygon (polygonSize points from polygonFirst, render/convex_fan.h)
+  // of the Screen ranges, with the columns [x0, x1) its pixels may lie in (one pixel of
+  // margin for snapping). `v` is its first vertex: the colour.
   struct Primitive {
     const UnlitVertex* v = nullptr;
     const FontAtlas::Coverage* atlas = nullptr;
     int x0 = 0, x1 = 0;
+    std::uint32_t polygonFirst = 0, polygonSize = 0;
   };
 
  private:
+  // The primitives and buckets of `batch`; `mergeFans` for the ground pass, which has no
+  // tile cache (whose keys hold a triangle's three vertices).
+  void build(const VertexBatch& batch, const FontAtlas& fonts, bool mergeFans);
+  void addPrimitive(const Primitive& p, float minY, float maxY);
   void drawPrimitive(const Primitive& p, Image& image, int rowBegin, int rowEnd);
   // One 16-row bucket through the tile cache: its primitives in clusters of overlapping
   // columns, each cluster one tile.
@@ -81,6 +89,7 @@ class ScreenCompositor {
   // 1,500 quads of tests per 720p frame).
   std::vector<std::vector<std::uint32_t>> buckets_;
   std::vector<std::uint32_t> merged_;  // a call spanning buckets: their union, in order
+  std::vector<raster::FixedPoint> polygonPoints_;
   bool onFieldOnly_ = false;
 };
 
