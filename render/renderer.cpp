@@ -338,8 +338,8 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   const BackgroundPlan plan =
       groundCapable ? g.planCpuBackground(vp, prefix) : g.planBackground(vp, prefix);
   g.prepareGround(prefix, plan, camera, viewport);
-  const bool cpuGround = groundCapable && plan.baked == 0 && !prefix.ground.empty() &&
-                         g.tessellateGround(prefix, camera, viewport);
+  bool cpuGround = groundCapable && plan.baked == 0 && !prefix.ground.empty() &&
+                   g.tessellateGround(prefix, camera, viewport);
   g.overlays.clear();
   g.labels.clear();
   tessellateCommands(afterBackground(prefix, cpuGround ? prefix.ground.size() : plan.baked), camera,
@@ -349,10 +349,17 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
                          canCompositeScreenRanges(g.overlays, *g.fonts);
   lastScreenOnCpu_ = cpuScreen;
-  g.overlayStream.upload(g.overlays, !cpuScreen);
   // The labels go to the CPU too then, after the ground overlays: drawn by GL before them,
-  // their translucent edges would hide the ground overlays under them from the CPU.
+  // their translucent edges would hide the ground overlays under them from the CPU. So when
+  // the screen pass goes to GL (a RoboViz screen line), GL draws the ground overlays as well,
+  // under the labels, as for a vertex behind the camera (the screen ranges stay the same).
   const bool cpuLabels = cpuScreen && canCompositeScreenRanges(g.labels, *g.fonts);
+  if (cpuGround && !cpuLabels) {
+    cpuGround = false;
+    g.overlays.clear();
+    tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts, g.overlays);
+  }
+  g.overlayStream.upload(g.overlays, !cpuScreen);
   g.labelStream.upload(g.labels, !cpuLabels);
 
   g.framebuffer.bindForDrawing();

@@ -178,6 +178,25 @@ TEST(CpuGround, AShapeBehindTheCameraIsLeftToGl) {
   EXPECT_EQ(onCpu.rgba, onGl.rgba);
 }
 
+// A screen-space line (RoboViz draws them) sends the screen pass, the player numbers with it,
+// back to GL; the ground overlays then go to GL too, under the numbers' translucent edges:
+// the frame GL alone draws.
+TEST(CpuGround, AScreenPassOnGlTakesTheGroundWithIt) {
+  const auto cpu = makeRenderer(CameraKind::Broadcast, true);
+  const auto gl = makeRenderer(CameraKind::Broadcast, false);
+  ASSERT_TRUE(cpu && gl);
+  const Frame frame = sphereKickOff();
+  DrawList list = filledGround();
+  for (const Player& p : frame.players)  // under every number's disc
+    list.addDisc(V(p.pos_m.x(), p.pos_m.y(), 0), 0.9, {0.2f, 0.9f, 0.3f, 0.5f});
+  list.setSpace(Space::Screen);
+  list.addLine(V(20, 20, 0), V(300, 40, 0), {1.0f, 1.0f, 1.0f, 1.0f}, 2.0f);
+  const Image onCpu = renderOnce(*cpu, frame, list);
+  EXPECT_FALSE(cpu->lastScreenOverlaysOnCpu());
+  const Image onGl = renderOnce(*gl, frame, list);
+  EXPECT_EQ(differingPixels(onCpu, onGl, 0), 0);
+}
+
 // Ground overlays that all held still since the last frame are baked by GL into the still
 // camera's background and copied from then on; the first change goes back to the CPU, giving
 // the frame a fresh renderer gives.
