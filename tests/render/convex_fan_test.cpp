@@ -26,20 +26,7 @@ const Rgba kColour{0.95f, 0.55f, 0.15f, 0.4f};
 
 // A field of alpha 0 with varied colours, as the renderer leaves it for the ground pass.
 Image field(int width, int height) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      std::uint8_t* p = image.rgba.data() + image.pixelOffset(x, y);
-      p[0] = static_cast<std::uint8_t>(x * 3 + y);
-      p[1] = static_cast<std::uint8_t>(y * 7 + x / 2);
-      p[2] = static_cast<std::uint8_t>((x ^ y) * 5);
-      p[3] = 0;
-    }
-  }
-  return image;
+  return testing::patternedImage(width, height, 0);
 }
 
 void addFan(VertexBatch& batch, const Eigen::Vector3f& hub,

@@ -49,22 +49,9 @@ DrawList panels(const std::string& chosen) {
   return list;
 }
 
-// A frame under the overlays that is not flat: every channel varies along both axes.
+// A frame under the overlays that is not flat.
 Image background(int width, int height) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      std::uint8_t* p = image.rgba.data() + image.pixelOffset(x, y);
-      p[0] = static_cast<std::uint8_t>(x * 7 + y);
-      p[1] = static_cast<std::uint8_t>(y * 5 + x / 3);
-      p[2] = static_cast<std::uint8_t>((x ^ y) * 3);
-      p[3] = 255;
-    }
-  }
-  return image;
+  return patternedImage(width, height, 255);
 }
 
 struct Fixture {

@@ -149,4 +149,21 @@ RenderOptions testRenderOptions(CameraKind camera) {
   return options;
 }
 
+Image patternedImage(int width, int height, std::uint8_t alpha) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      std::uint8_t* p = image.rgba.data() + image.pixelOffset(x, y);
+      p[0] = static_cast<std::uint8_t>(x * 7 + y);
+      p[1] = static_cast<std::uint8_t>(y * 5 + x / 3);
+      p[2] = static_cast<std::uint8_t>((x ^ y) * 3);
+      p[3] = alpha;
+    }
+  }
+  return image;
+}
+
 }  // namespace scorpius::render::testing

@@ -2,6 +2,7 @@
 // Scenes the render tests and the benchmark share: built in code from the rules of the game,
 // so a golden image fails for a renderer change, not for a scene change elsewhere.
 
+#include <cstdint>
 #include <filesystem>
 
 #include "render/draw_list.h"
@@ -22,5 +23,9 @@ DrawList overlaySampler();
 DrawList busyOverlays(const Frame& frame, double phase);
 
 RenderOptions testRenderOptions(CameraKind camera);
+
+// An image to draw overlays over that is not flat: every colour channel varies along both
+// axes; every alpha is `alpha` (0: the bare field the ground pass blends onto).
+Image patternedImage(int width, int height, std::uint8_t alpha);
 
 }  // namespace scorpius::render::testing
