@@ -21,9 +21,12 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-std::unique_ptr<Renderer> makeRenderer(CameraKind camera, bool cpu) {
+std::unique_ptr<Renderer> makeRenderer(CameraKind camera, bool cpu, int width = 1280,
+                                       int height = 720) {
   RenderOptions options = testRenderOptions(camera);
   options.cpuScreenOverlays = cpu;
+  options.width = width;
+  options.height = height;
   auto renderer = Renderer::create(options);
   EXPECT_TRUE(renderer.ok()) << renderer.error().message;
   return renderer.ok() ? std::move(*renderer) : nullptr;
@@ -91,6 +94,31 @@ TEST(CpuGround, FilledShapesCoverTheSamePixelsAsGl) {
   const int tinted = tintedPixels(onGl, plain);
   ASSERT_GT(tinted, 20000);  // the shapes are drawn
   EXPECT_LE(differingPixels(onCpu, onGl), 20);
+}
+
+// The ground pass takes the read-back bands in chunks of 128 rows: at a height that is a
+// multiple of neither 16 nor 128 the last, short chunk is drawn too (the shapes reach the
+// bottom rows of this camera's view).
+TEST(CpuGround, AnImageOfOddHeightGetsEveryRow) {
+  for (const auto& [width, height] : {std::pair{1000, 563}, std::pair{1283, 731}}) {
+    const auto cpu = makeRenderer(CameraKind::TopDown, true, width, height);
+    const auto gl = makeRenderer(CameraKind::TopDown, false, width, height);
+    ASSERT_TRUE(cpu && gl);
+    const Frame frame = sphereKickOff();
+    DrawList list = filledGround();
+    list.addConvexPolyFilled({V(-15, -10, 0), V(15, -10, 0), V(15, 10, 0), V(-15, 10, 0)},
+                             {0.9f, 0.9f, 0.9f, 0.2f});  // the whole field, to its last row
+    const Image onGl = renderOnce(*gl, frame, list);
+    const Image onCpu = renderOnce(*cpu, frame, list);
+    // The CPU tinted rows of the last, short chunk.
+    Image bare = renderOnce(*cpu, frame, DrawList{});
+    Image tail = onCpu;
+    const std::size_t lastChunk = static_cast<std::size_t>(height / 128 * 128) * width * 4;
+    std::fill(bare.rgba.begin(), bare.rgba.begin() + static_cast<std::ptrdiff_t>(lastChunk), 0);
+    std::fill(tail.rgba.begin(), tail.rgba.begin() + static_cast<std::ptrdiff_t>(lastChunk), 0);
+    EXPECT_GT(differingPixels(tail, bare), 1000) << width << "x" << height;
+    EXPECT_LE(differingPixels(onCpu, onGl), 40) << width << "x" << height;
+  }
 }
 
 // Ribbons of the rounded width across the minor axis, as GL's wide lines; what differs is
