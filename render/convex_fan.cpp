@@ -169,19 +169,12 @@ void drawConvexPolygon(std::span<const FixedPoint> polygon, const blend::SpanCol
   // The two chains from the top vertex down to the bottom one, forwards and backwards: each
   // edge is in one, and in each the edges spanning a row are a run that only moves down.
   std::array<Chain, 2> chains{Chain(polygon, top, bottom, +1), Chain(polygon, top, bottom, -1)};
-  const std::uint8_t* const limit = image.rgba.data() + image.rgba.size();
   for (std::int64_t py = py0; py < py1; ++py) {
     raster::Span span{px0, px1};
     chains[0].clip(py, span);
     chains[1].clip(py, span);
     if (span.begin >= span.end) continue;
-    std::uint8_t* first =
-        image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py));
-    if (onFieldOnly) {
-      blend::blendSpanOnField(first, span.end - span.begin, limit, colour);
-    } else {
-      blend::blendSpan(first, span.end - span.begin, limit, colour);
-    }
+    blend::blendRow(image, py, span, colour, onFieldOnly);
   }
 }
 

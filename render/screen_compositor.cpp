@@ -17,8 +17,7 @@
 namespace scorpius::render {
 namespace {
 
-using blend::blendSpan;
-using blend::blendSpanOnField;
+using blend::blendRow;
 using blend::mul255;
 using blend::sameColour;
 using blend::Source8;
@@ -141,7 +140,6 @@ void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVerte
   if (py0 >= py1 || toUnorm8(va.a) == 0) return;  // src * 0 + dst * 1 = dst
   Edge e0(a, b, py0), e1(b, c, py0), e2(c, a, py0);
   const SpanColour colour = spanColourOf(va);
-  const std::uint8_t* const limit = image.rgba.data() + image.rgba.size();
   for (std::int64_t py = py0; py < py1; ++py) {
     Span span{px0, px1};
     e0.clip(span);
@@ -151,13 +149,7 @@ void drawTriangle(const UnlitVertex& va, const UnlitVertex& vb, const UnlitVerte
     e1.next();
     e2.next();
     if (span.begin >= span.end) continue;
-    std::uint8_t* first =
-        image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py));
-    if (onFieldOnly) {
-      blendSpanOnField(first, span.end - span.begin, limit, colour);
-    } else {
-      blendSpan(first, span.end - span.begin, limit, colour);
-    }
+    blendRow(image, py, span, colour, onFieldOnly);
   }
 }
 

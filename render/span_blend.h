@@ -15,6 +15,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "render/image.h"
+#include "render/raster_edges.h"
 #include "render/screen_blend.h"
 #include "render/vertex_batch.h"
 
@@ -108,6 +110,20 @@ inline void blendSpanOnField(std::uint8_t* p, std::int64_t count, const std::uin
   const std::int64_t done = detail::blendRunWide(p, count, limit, colour, true);
   for (std::int64_t i = done; i < count; ++i) {
     if (p[4 * i + 3] == 0) detail::blendPixelChannels(p + 4 * i, colour, 3);
+  }
+}
+
+// The pixels of `span` on row `py` of `image` (non-empty, inside it): blendSpanOnField with
+// `onFieldOnly`, else blendSpan. The row loop of every filled triangle and polygon.
+inline void blendRow(Image& image, std::int64_t py, raster::Span span, const SpanColour& colour,
+                     bool onFieldOnly) {
+  std::uint8_t* first =
+      image.rgba.data() + image.pixelOffset(static_cast<int>(span.begin), static_cast<int>(py));
+  const std::uint8_t* const limit = image.rgba.data() + image.rgba.size();
+  if (onFieldOnly) {
+    blendSpanOnField(first, span.end - span.begin, limit, colour);
+  } else {
+    blendSpan(first, span.end - span.begin, limit, colour);
   }
 }
 
