@@ -17,7 +17,11 @@ class GlFramebuffer {
   // readInto hands the rows over in bands of this many (80 KiB at 1280 px: they stay in L2
   // until drawn over).
   static constexpr int kBandRows = 16;
-  static Result<GlFramebuffer> create(int width, int height, bool msaa);
+  // glReadPixels reads this many rows a call (640 KiB at 1280 px) when rows come top-down.
+  static constexpr int kReadRows = 8 * kBandRows;
+  // `packInvert`: read rows top-down with GL_MESA_pack_invert when the driver has it (Mesa
+  // does); false, or a driver without it: read bottom-up and copy the rows in reverse.
+  static Result<GlFramebuffer> create(int width, int height, bool msaa, bool packInvert = true);
   ~GlFramebuffer();
   GlFramebuffer(GlFramebuffer&& other) noexcept;
   GlFramebuffer& operator=(GlFramebuffer&& other) = delete;
@@ -51,7 +55,8 @@ class GlFramebuffer {
   Target resolved_;
   Target multisampled_;  // fbo 0 when MSAA is off
   Target background_;    // fbo 0 until saveBackground(); as many samples as the drawing one
-  std::vector<std::uint8_t> scratch_;
+  std::vector<std::uint8_t> scratch_;  // the bottom-up rows, without pack_invert
+  bool packInvert_ = false;
 };
 
 }  // namespace scorpius::render

@@ -28,7 +28,7 @@ namespace {
 
 constexpr int kContextSize_px = 16;  // the context's own framebuffer is never drawn into
 constexpr int kReadBandRows = GlFramebuffer::kBandRows;
-constexpr int kGroundChunkRows = 8 * kReadBandRows;
+constexpr int kGroundChunkRows = GlFramebuffer::kReadRows;  // one glReadPixels call
 
 bool sameField(const FieldGeometry& a, const FieldGeometry& b) {
   return a.length_m == b.length_m && a.width_m == b.width_m && a.goalWidth_m == b.goalWidth_m &&
