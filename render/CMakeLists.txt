@@ -8,10 +8,13 @@ target_link_libraries(render_draw_list INTERFACE Eigen3::Eigen)
 # `scorpius compare` link this without pulling in OSMesa. libdeflate (libdeflate-dev) compresses
 # the None/Up frames whole, about twice as fast as zlib's stream (png_rows.h).
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# ISA-L (libisal-dev) compresses the frames of the fast levels 1-3, four to six times faster
+# than libdeflate's fastest level (png_rows.h).
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 scorpius_library(render_io
   SOURCES png_writer.cpp png_rows.cpp atomic_write.cpp frame_sink.cpp image_compare.cpp camera.cpp
   PUBLIC_DEPS soccer render_draw_list Threads::Threads
-  PRIVATE_DEPS PNG::PNG ZLIB::ZLIB PkgConfig::LIBDEFLATE)
+  PRIVATE_DEPS PNG::PNG ZLIB::ZLIB PkgConfig::LIBDEFLATE PkgConfig::ISAL)
 
 # The GL renderer. Only OSMesa provides gl*: never link libGL (glvnd dispatches to GLX).
 scorpius_library(render

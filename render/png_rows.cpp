@@ -1,10 +1,12 @@
 #include "render/png_rows.h"
 
+#include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <limits>
 
 namespace scorpius::render::detail {
 namespace {
@@ -80,19 +82,53 @@ RowDeflater::~RowDeflater() {
   if (compressor_ != nullptr) libdeflate_free_compressor(compressor_);
 }
 
-std::span<const std::uint8_t> RowDeflater::deflate(const Image& image, bool up, int level) {
+std::span<const std::uint8_t> RowDeflater::deflate(const Image& image, bool up, Deflater deflater,
+                                                   int level) {
+  filterImageRows(image, up && image.height > 1, filtered_);  // libpng's rule: no Up on 1 row
+  if (deflater == Deflater::IsalFastest) {
+    const std::span<const std::uint8_t> stream = deflateWithIsal();
+    if (!stream.empty()) return stream;
+    level = 1;  // ISA-L refused (no room, or an input beyond its 32-bit sizes)
+  }
+  return deflateWithLibdeflate(level);
+}
+
+std::span<const std::uint8_t> RowDeflater::deflateWithLibdeflate(int level) {
   if (compressor_ == nullptr || level != level_) {
     if (compressor_ != nullptr) libdeflate_free_compressor(compressor_);
     compressor_ = libdeflate_alloc_compressor(level);
     level_ = compressor_ != nullptr ? level : -1;
     if (compressor_ == nullptr) return {};
   }
-  filterImageRows(image, up && image.height > 1, filtered_);  // libpng's rule: no Up on 1 row
   const std::size_t bound = libdeflate_zlib_compress_bound(compressor_, filtered_.size());
   if (compressed_.size() < bound) compressed_.resize(bound);
   const std::size_t bytes = libdeflate_zlib_compress(compressor_, filtered_.data(),
                                                      filtered_.size(), compressed_.data(), bound);
+  last_ = Deflater::Libdeflate;
   return {compressed_.data(), bytes};  // the bound always fits: bytes > 0
+}
+
+// One stateless call over the whole buffer, with room for stored blocks (5 bytes per 64 KiB
+// block of incompressible input) plus the zlib header and trailer, so it does not overflow.
+std::span<const std::uint8_t> RowDeflater::deflateWithIsal() {
+  const std::size_t bound = filtered_.size() + filtered_.size() / 1024 + 1024;
+  if (bound > std::numeric_limits<std::uint32_t>::max()) return {};
+  if (isalHashes_.empty()) isalHashes_.resize(ISAL_DEF_LVL1_DEFAULT);
+  if (compressed_.size() < bound) compressed_.resize(bound);
+  isal_zstream stream;
+  isal_deflate_stateless_init(&stream);
+  stream.next_in = filtered_.data();
+  stream.avail_in = static_cast<std::uint32_t>(filtered_.size());
+  stream.next_out = compressed_.data();
+  stream.avail_out = static_cast<std::uint32_t>(bound);
+  stream.level = 1;
+  stream.level_buf = isalHashes_.data();
+  stream.level_buf_size = static_cast<std::uint32_t>(isalHashes_.size());
+  stream.gzip_flag = IGZIP_ZLIB;
+  stream.end_of_stream = 1;
+  if (isal_deflate_stateless(&stream) != COMP_OK) return {};
+  last_ = Deflater::IsalFastest;
+  return {compressed_.data(), stream.total_out};
 }
 
 }  // namespace scorpius::render::detail

@@ -95,13 +95,13 @@ bool writeChunks(WriteStructs& s, const Image& image, std::span<const std::uint8
   return true;
 }
 
-// libdeflate's levels are on zlib's scale, but its fastest level already compresses rendered
-// frames smaller than zlib's fast range 1-3 does (720p broadcast, None: 44.8 KiB at 3.5 ms
-// against zlib 3's 52.8 KiB at 4.1 ms), so 1-3 all take it; 0 stores, 4-9 pass through. On Up
-// rows libdeflate's level 1 (a hash-table match finder) took twice level 2's time: 2 there.
-int libdeflateLevel(int pngLevel, bool up) {
-  if (pngLevel == 0 || pngLevel > 3) return pngLevel;
-  return up ? 2 : 1;
+// Levels keep zlib's scale. The fast range 1-3 takes ISA-L's igzip level 1: on 720p frames
+// 0.57 ms for 57 KiB without overlays and 1.00 ms for 122 KiB with, where libdeflate's fastest
+// level took 3.56 ms for 45 KiB and 4.10 ms for 107 KiB (docs/performance.md, session 10). 0
+// stores, and 4-9 pass to libdeflate's same level, smaller files for more time.
+detail::Deflater deflaterFor(int pngLevel) {
+  return pngLevel >= 1 && pngLevel <= 3 ? detail::Deflater::IsalFastest
+                                        : detail::Deflater::Libdeflate;
 }
 
 bool filteredHere(PngFilter filter) {
@@ -135,7 +135,7 @@ Result<std::vector<std::uint8_t>> PngEncoder::encode(const Image& image,
   if (filteredHere(options.filter)) {
     const bool up = options.filter == PngFilter::Up;
     const std::span<const std::uint8_t> zlibStream =
-        rows_->deflate(image, up, libdeflateLevel(options.level, up));
+        rows_->deflate(image, up, deflaterFor(options.level), options.level);
     if (zlibStream.empty()) return Error{"png: out of memory compressing the image"};
     if (!writeChunks(s, image, zlibStream, out)) return Error{"png: libpng failed to encode"};
     return out;

@@ -14,13 +14,12 @@ namespace scorpius::render {
 enum class PngFilter : std::uint8_t { None, Sub, Up, Average, Paeth, All };
 
 // Defaults: the fastest choice measured for streaming 720p frames (docs/performance.md,
-// session 5): level 3 + None is 3.5 ms / 45 KiB for a plain frame and 4.2 ms / 107 KiB with all
-// overlays, where zlib's level 3 + Up took 4.1 ms / 50 KiB and 6.7 ms / 126 KiB. Goldens use
-// level 9 + None. None and Up are filtered by the encoder itself straight from the RGBA rows
-// into one buffer, which libdeflate compresses whole (png_rows.h); `level` keeps zlib's
-// meaning (0 stores, 1 fastest .. 9 smallest): 1-3 select libdeflate's fastest level, 4-9 the
-// same libdeflate level (png_writer.cpp). Sub, Average, Paeth and All go through libpng and
-// zlib (memLevel 6) at that zlib level.
+// sessions 5 and 10): level 3 + None, which ISA-L's igzip compresses in 0.57 ms to 57 KiB for
+// a plain frame and in 1.00 ms to 122 KiB with all overlays. Goldens use level 9 + None. None
+// and Up are filtered by the encoder itself straight from the RGBA rows into one buffer, which
+// is compressed whole (png_rows.h); `level` keeps zlib's meaning (0 stores, 1 fastest .. 9
+// smallest): 1-3 select ISA-L's level 1, 4-9 libdeflate's same level (png_writer.cpp). Sub,
+// Average, Paeth and All go through libpng and zlib (memLevel 6) at that zlib level.
 struct PngOptions {
   int level = 3;  // 0..9
   PngFilter filter = PngFilter::None;

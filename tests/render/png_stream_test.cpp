@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "render/png_rows.h"
 #include "render/png_writer.h"
 
 namespace scorpius::render {
@@ -204,6 +205,39 @@ TEST(PngStream, LevelsKeepZlibsMeaning) {
   EXPECT_EQ(*fast, *fallback);
   EXPECT_LE(best->size(), fallback->size());
   EXPECT_LT(fallback->size(), rawBytes / 4);  // a rendered frame is mostly flat colour
+}
+
+// The fast levels are ISA-L's stream, not a silent fall-back to libdeflate, on a real frame
+// and on noise (all byte values, which deflate cannot shrink); each stream inflates, through
+// zlib's checks, to exactly the scanlines it was given.
+TEST(PngStream, TheFastLevelsAreIsalsAndInflateToTheirScanlines) {
+  const fs::path goldens = fs::path(SCORPIUS_SOURCE_DIR) / "tests" / "golden" / "render";
+  auto frame = decodePng(goldens / "nao_msg299_broadcast.png");
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  for (const Image& image : {*frame, pattern(331, 97)}) {
+    for (const bool up : {false, true}) {
+      detail::RowDeflater deflater;
+      const std::span<const std::uint8_t> stream =
+          deflater.deflate(image, up, detail::Deflater::IsalFastest, 3);
+      EXPECT_EQ(deflater.lastDeflater(), detail::Deflater::IsalFastest);
+      std::vector<std::uint8_t> expected;
+      detail::filterImageRows(image, up, expected);
+      std::vector<std::uint8_t> inflated(expected.size() + 1);
+      uLongf size = inflated.size();
+      ASSERT_EQ(uncompress(inflated.data(), &size, stream.data(), stream.size()), Z_OK);
+      inflated.resize(size);
+      EXPECT_TRUE(inflated == expected) << image.width << "x" << image.height << " up " << up;
+    }
+  }
+  // Through the encoder, level 3 (the default) writes ISA-L's stream, and the file decodes to
+  // the frame's pixels.
+  auto png = encodePng(*frame, PngOptions{3, PngFilter::None});
+  ASSERT_TRUE(png.ok());
+  const fs::path file = tmpFile("isal.png");
+  ASSERT_TRUE(writeFileAtomically(file, *png).ok());
+  auto decoded = decodePng(file);
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  expectSameRgb(*decoded, *frame);
 }
 
 }  // namespace
