@@ -21,8 +21,8 @@ void paintRowsAndBlocks(int width, int height) {
   glEnable(GL_SCISSOR_TEST);
   for (int y = 0; y < height; ++y) {
     glScissor(0, y, width, 1);
-    glClearColor(static_cast<float>(y % 256) / 255.0f, static_cast<float>(y / 256) / 255.0f, 0.5f,
-                 1.0f);
+    const int red = y % 256, green = y / 256;  // whole steps of 1/255: exact in 8 bits
+    glClearColor(static_cast<float>(red) / 255.0f, static_cast<float>(green) / 255.0f, 0.5f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
   }
   for (int x = 3; x + 5 < width; x += 11) {
