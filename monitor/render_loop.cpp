@@ -93,9 +93,12 @@ Result<RunSummary> renderStream(PayloadSource& source, const RenderRunOptions& o
     drawList.clear();
     if (overlays) overlays(frame, drawList);
     render::Image image = (*sink)->takeSpareImage();  // reuse an encoded frame's storage
-    if (Status s = (*renderer)->renderInto(frame, drawList, image); !s) failed = s.error();
+    // The CPU passes run on the sink's worker while this thread renders the next frame.
+    auto finisher = (*renderer)->renderDeferred(frame, drawList, image);
+    if (!finisher) failed = finisher.error();
     if (!failed) {
-      if (Status s = (*sink)->submit(std::move(image), frameInfo(frame)); !s) failed = s.error();
+      if (Status s = (*sink)->submit(std::move(image), frameInfo(frame), std::move(*finisher)); !s)
+        failed = s.error();
     }
     if (failed) return false;
     ++written;

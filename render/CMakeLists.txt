@@ -21,7 +21,7 @@ scorpius_library(render
   SOURCES osmesa_context.cpp gl_program.cpp gl_framebuffer.cpp mesh_library.cpp
           vertex_batch.cpp font_atlas.cpp overlay_tessellator.cpp field_mesh.cpp
           scene_instances.cpp scene_labels.cpp screen_compositor.cpp convex_fan.cpp screen_tiles.cpp
-          ground_overlays.cpp
+          ground_overlays.cpp cpu_passes.cpp
           renderer.cpp
   PUBLIC_DEPS soccer render_draw_list render_io Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::OSMESA Freetype::Freetype assimp::assimp Threads::Threads)

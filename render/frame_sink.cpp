@@ -85,7 +85,7 @@ FrameSink::~FrameSink() {
   (void)finish();
 }
 
-Status FrameSink::submit(Image image, FrameInfo info) {
+Status FrameSink::submit(Image image, FrameInfo info, std::unique_ptr<ImageFinisher> finisher) {
   std::unique_lock lock(mutex_);
   queueChanged_.wait(lock, [&] {
     return firstError_ || finished_ ||
@@ -93,7 +93,7 @@ Status FrameSink::submit(Image image, FrameInfo info) {
   });
   if (firstError_) return *firstError_;
   if (finished_) return Error{"frame sink: submit after finish()"};
-  queue_.push_back(Job{nextSequence_++, std::move(image), std::move(info)});
+  queue_.push_back(Job{nextSequence_++, std::move(image), std::move(info), std::move(finisher)});
   queueChanged_.notify_all();
   return Ok{};
 }
@@ -107,11 +107,26 @@ void FrameSink::workerLoop() {
     Job job = std::move(queue_.front());
     queue_.pop_front();
     queueChanged_.notify_all();
+    lock.unlock();
+    finishInTurn(job);
+    lock.lock();
     const bool skip = firstError_.has_value();
     lock.unlock();
     const Status status = skip ? Status(*firstError_) : writeFrame(job, encoder);
     complete(std::move(job), status);
   }
+}
+
+void FrameSink::finishInTurn(Job& job) {
+  std::unique_lock lock(mutex_);
+  queueChanged_.wait(lock, [&] { return nextFinished_ == job.sequence; });
+  const bool skip = firstError_.has_value();
+  lock.unlock();
+  if (job.finisher && !skip) job.finisher->finish(job.image);
+  job.finisher.reset();  // its batches go back to the renderer now, not after the encode
+  lock.lock();
+  ++nextFinished_;
+  queueChanged_.notify_all();
 }
 
 Status FrameSink::writeFrame(const Job& job, PngEncoder& encoder) const {

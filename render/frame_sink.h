@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "render/image_finisher.h"
 #include "render/png_writer.h"
 #include "soccer/result.h"
 
@@ -50,7 +51,10 @@ class FrameSink {
   FrameSink& operator=(const FrameSink&) = delete;
 
   // Queues one frame; blocks while the queue is full. Fails once any earlier frame failed.
-  Status submit(Image image, FrameInfo info);
+  // `finisher`, when set, completes the image on a worker before it is encoded. Finishers
+  // run one at a time and in submission order, whatever the number of encoder threads
+  // (the renderer's need it: Renderer::renderDeferred).
+  Status submit(Image image, FrameInfo info, std::unique_ptr<ImageFinisher> finisher = nullptr);
   // An image whose storage an encoder has finished with (or an empty one): rendering into it
   // instead of a fresh Image saves a 3.7 MB allocation and its page faults per 720p frame.
   Image takeSpareImage();
@@ -68,9 +72,12 @@ class FrameSink {
     std::uint64_t sequence;
     Image image;
     FrameInfo info;
+    std::unique_ptr<ImageFinisher> finisher;
   };
   FrameSink(FrameSinkOptions options, std::ofstream index);
   void workerLoop();
+  // Runs the job's finisher (if any) once every earlier job has passed here.
+  void finishInTurn(Job& job);
   Status writeFrame(const Job& job, PngEncoder& encoder) const;
   void complete(Job job, const Status& status);
   void appendIndexLine(const FrameInfo& info);
@@ -83,6 +90,7 @@ class FrameSink {
   std::map<std::uint64_t, std::optional<FrameInfo>>
       done_;  // finished out of order; nullopt = failed
   std::uint64_t nextSequence_ = 0;
+  std::uint64_t nextFinished_ = 0;  // the next job to pass finishInTurn
   std::uint64_t nextIndexed_ = 0;
   std::uint64_t indexBytes_ = 0;  // bytes of whole lines in index.jsonl
   std::vector<Image> spares_;     // encoded images kept for reuse, at most queueCapacity

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/cpu_passes.h"
 #include "render/field_mesh.h"
 #include "render/font_atlas.h"
 #include "render/gl_context.h"
@@ -76,24 +77,6 @@ std::vector<const DrawCmd*> afterBackground(const GroundPrefix& prefix, std::siz
   return rest;
 }
 
-// Alpha 255 on rows [begin, end): the frame is opaque whatever the field's marker alpha was.
-void makeOpaque(Image& image, int begin, int end) {
-  std::uint8_t* p = image.rgba.data() + image.pixelOffset(0, begin);
-  std::uint8_t* const last = image.rgba.data() + image.pixelOffset(0, end);
-  constexpr std::uint32_t kAlpha = 0xFF000000U;  // byte 3 of a little-endian RGBA word
-  static_assert(std::endian::native == std::endian::little);
-  // Four pixels a step in straight-line code, which GCC's -O2 turns into one vector OR (its
-  // cheap vectoriser leaves a plain loop with a remainder scalar). Rows hold 4-pixel groups
-  // whenever the width is a multiple of 4; the tail takes the rest.
-  for (; last - p >= 16; p += 16) {
-    std::array<std::uint32_t, 4> words{};
-    std::memcpy(words.data(), p, 16);
-    for (std::uint32_t& w : words) w |= kAlpha;
-    std::memcpy(p, words.data(), 16);
-  }
-  for (; p < last; p += 4) p[3] = 255;
-}
-
 }  // namespace
 
 struct Renderer::Gpu {
@@ -123,9 +106,13 @@ struct Renderer::Gpu {
   Eigen::Matrix4f lastView = Eigen::Matrix4f::Zero();
   std::vector<DrawCmd> lastGround;   // the previous frame's ground prefix
   std::vector<DrawCmd> savedGround;  // the ground commands inside the saved background
-  VertexBatch grass, markings, nets, overlays, labels, ground;
-  // The CPU's ground overlays (cpuGround below): world triangles on the way, then in pixels.
-  VertexBatch groundWorld, groundScreen;
+  VertexBatch grass, markings, nets, ground;
+  // The CPU's ground overlays (cpuGround below) as world triangles on the way to pixels.
+  VertexBatch groundWorld;
+  // This frame's batches that the CPU passes read (ground overlays in pixels, overlays,
+  // labels): handed to the finisher of a deferred frame, and taken again from the pool.
+  std::shared_ptr<BatchPool> pool = std::make_shared<BatchPool>();
+  std::unique_ptr<FrameBatches> batches = std::make_unique<FrameBatches>();
   // Sky, grass and markings are drawn with alpha 0 so the CPU knows the bare field's pixels
   // (ScreenCompositor::OnFieldOnly); every read-back frame gets alpha 255 again.
   bool fieldAlphaZero = false;
@@ -236,9 +223,9 @@ Status Renderer::Gpu::drawBackground(const Eigen::Matrix4f& vp, const Background
 
 bool Renderer::Gpu::tessellateGround(const GroundPrefix& prefix, const CameraView& camera,
                                      const Viewport& viewport) {
-  groundScreen.clear();
+  batches->groundScreen.clear();
   return tessellateGroundOnScreen(groundCommands(prefix, prefix.ground.size()), camera, viewport,
-                                  *fonts, groundWorld, groundScreen);
+                                  *fonts, groundWorld, batches->groundScreen);
 }
 
 void Renderer::Gpu::drawLit(const CameraView& camera) {
@@ -309,6 +296,23 @@ Result<Image> Renderer::render(const Frame& frame, const DrawList& overlays) {
 }
 
 Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image& out) {
+  return drawFrame(frame, overlays, out, nullptr);
+}
+
+Result<std::unique_ptr<ImageFinisher>> Renderer::renderDeferred(const Frame& frame,
+                                                                const DrawList& overlays,
+                                                                Image& out) {
+  std::optional<CpuPasses> passes;
+  if (Status drawn = drawFrame(frame, overlays, out, &passes); !drawn) return drawn.error();
+  if (!passes) return std::unique_ptr<ImageFinisher>();  // GL drew everything
+  Gpu& g = *gpu_;
+  auto finisher = std::make_unique<FrameFinisher>(std::move(*passes), std::move(g.batches), g.pool);
+  g.batches = g.pool->take();
+  return std::unique_ptr<ImageFinisher>(std::move(finisher));
+}
+
+Status Renderer::drawFrame(const Frame& frame, const DrawList& overlays, Image& out,
+                           std::optional<CpuPasses>* deferred) {
   Gpu& g = *gpu_;
   if (!g.context->makeCurrent()) return Error{"render: cannot make the GL context current"};
   if (!g.fieldBuilt || !sameField(g.builtField, frame.field)) g.rebuildField(frame.field);
@@ -340,27 +344,28 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   g.prepareGround(prefix, plan, camera, viewport);
   bool cpuGround = groundCapable && plan.baked == 0 && !prefix.ground.empty() &&
                    g.tessellateGround(prefix, camera, viewport);
-  g.overlays.clear();
-  g.labels.clear();
+  g.batches->overlays.clear();
+  g.batches->labels.clear();
   tessellateCommands(afterBackground(prefix, cpuGround ? prefix.ground.size() : plan.baked), camera,
-                     viewport, *g.fonts, g.overlays);
-  tessellateOverlays(labels, camera, viewport, *g.fonts, g.labels);
+                     viewport, *g.fonts, g.batches->overlays);
+  tessellateOverlays(labels, camera, viewport, *g.fonts, g.batches->labels);
   // Decided before the upload: the CPU compositor's screen vertices need not go to GL.
   const bool cpuScreen = options_.cpuScreenOverlays && !options_.msaa &&
-                         canCompositeScreenRanges(g.overlays, *g.fonts);
+                         canCompositeScreenRanges(g.batches->overlays, *g.fonts);
   lastScreenOnCpu_ = cpuScreen;
   // The labels go to the CPU too then, after the ground overlays: drawn by GL before them,
   // their translucent edges would hide the ground overlays under them from the CPU. So when
   // the screen pass goes to GL (a RoboViz screen line), GL draws the ground overlays as well,
   // under the labels, as for a vertex behind the camera (the screen ranges stay the same).
-  const bool cpuLabels = cpuScreen && canCompositeScreenRanges(g.labels, *g.fonts);
+  const bool cpuLabels = cpuScreen && canCompositeScreenRanges(g.batches->labels, *g.fonts);
   if (cpuGround && !cpuLabels) {
     cpuGround = false;
-    g.overlays.clear();
-    tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts, g.overlays);
+    g.batches->overlays.clear();
+    tessellateCommands(afterBackground(prefix, plan.baked), camera, viewport, *g.fonts,
+                       g.batches->overlays);
   }
-  g.overlayStream.upload(g.overlays, !cpuScreen);
-  g.labelStream.upload(g.labels, !cpuLabels);
+  g.overlayStream.upload(g.batches->overlays, !cpuScreen);
+  g.labelStream.upload(g.batches->labels, !cpuLabels);
 
   g.framebuffer.bindForDrawing();
   glDisable(GL_CULL_FACE);
@@ -375,42 +380,50 @@ Status Renderer::renderInto(const Frame& frame, const DrawList& overlays, Image&
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
   g.netsStream.draw(g.nets, Space::World, g.unlit, vp);
-  g.overlayStream.draw(g.overlays, Space::World, g.unlit, vp);
+  g.overlayStream.draw(g.batches->overlays, Space::World, g.unlit, vp);
   glDisable(GL_DEPTH_TEST);
-  if (!cpuLabels) g.labelStream.draw(g.labels, Space::Screen, g.unlit, screen);
-  if (!cpuScreen) g.overlayStream.draw(g.overlays, Space::Screen, g.unlit, screen);
+  if (!cpuLabels) g.labelStream.draw(g.batches->labels, Space::Screen, g.unlit, screen);
+  if (!cpuScreen) g.overlayStream.draw(g.batches->overlays, Space::Screen, g.unlit, screen);
   glDepthMask(GL_TRUE);
-  if (groundCapable || cpuScreen) {
-    if (cpuScreen) g.screenTiles.beginFrame(options_.width, options_.height);
-    if (cpuLabels) g.labelTiles.beginFrame(options_.width, options_.height);
-    ScreenCompositor screenPass(g.overlays, *g.fonts, &g.screenTiles);
-    ScreenCompositor labelPass(g.labels, *g.fonts, &g.labelTiles);
+  CpuPasses passes;
+  const bool anyPass = groundCapable || cpuScreen;
+  if (anyPass) {
+    if (cpuLabels) {
+      passes.labels =
+          std::make_unique<ScreenCompositor>(g.batches->labels, *g.fonts, &g.labelTiles);
+      passes.labelTiles = &g.labelTiles;
+    }
+    if (cpuScreen) {
+      passes.screen =
+          std::make_unique<ScreenCompositor>(g.batches->overlays, *g.fonts, &g.screenTiles);
+      passes.screenTiles = &g.screenTiles;
+    }
     // No tile cache: a match's ground overlays change nearly every frame, and its misses cost
     // more than its hits save (measured on a replay, docs/performance.md).
-    ScreenCompositor groundPass(g.groundScreen, *g.fonts, nullptr, ScreenCompositor::OnFieldOnly{});
-    const auto finishBand = [&](Image& image, int begin, int end) {
-      if (cpuLabels) labelPass.drawRows(image, begin, end);
-      if (cpuScreen) screenPass.drawRows(image, begin, end);
-      makeOpaque(image, begin, end);
-    };
+    if (cpuGround) {
+      passes.ground = std::make_unique<ScreenCompositor>(g.batches->groundScreen, *g.fonts, nullptr,
+                                                         ScreenCompositor::OnFieldOnly{});
+    }
+  }
+  if (!anyPass || deferred != nullptr) {
+    g.framebuffer.readInto(out);
+  } else {
     // The ground pass takes the bands read back eight at a time: a triangle pays its edges'
     // set-up (six divisions) once per call that reaches it, and a ground frame has some 2 000
     // triangles, most of them taller than a band; 128 rows (640 KiB at 1280 px) stay in L2.
+    passes.beginFrame(options_.width, options_.height);
     int groundDone = 0;
     g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
-      if (!cpuGround) {
-        finishBand(image, begin, end);
+      if (!passes.ground) {
+        passes.finishBand(image, begin, end);
         return;
       }
       if (end - groundDone < kGroundChunkRows && end < image.height) return;
-      groundPass.drawRows(image, groundDone, end);
-      for (int band = groundDone; band < end; band += kReadBandRows)
-        finishBand(image, band, std::min(end, band + kReadBandRows));
+      passes.finishChunk(image, groundDone, end);
       groundDone = end;
     });
-  } else {
-    g.framebuffer.readInto(out);
   }
+  if (deferred != nullptr && anyPass) *deferred = std::move(passes);
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) return Error{"render: GL error 0x" + std::to_string(error)};
   return Ok{};

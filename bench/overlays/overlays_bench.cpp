@@ -79,7 +79,8 @@ struct PipelineInputs {
 };
 
 // Frames per second of `frames` frames through render + FrameSink (one encoder thread) into
-// `dir`; with or without the overlays, which are built per frame like the monitor does.
+// `dir`; with or without the overlays, which are built per frame like the monitor does, and
+// with the CPU passes on the sink's worker (Renderer::renderDeferred), as the monitor runs them.
 double pipelineFps(const PipelineInputs& in, int first, int frames, bool withOverlays,
                    const std::filesystem::path& dir) {
   render::FrameSinkOptions sinkOptions;
@@ -96,9 +97,10 @@ double pipelineFps(const PipelineInputs& in, int first, int frames, bool withOve
         withOverlays ? overlays::buildOverlays(f, in.traces, {}, in.options, in.theme)
                      : render::DrawList{};
     render::Image image = (*sink)->takeSpareImage();
-    if (!in.renderer.renderInto(f, list, image)) std::exit(1);
+    auto finisher = in.renderer.renderDeferred(f, list, image);  // as the monitor's loop does
+    if (!finisher) std::exit(1);
     const render::FrameInfo info{static_cast<std::uint64_t>(i), f.game.time_s, 1, "PlayOn", 1, 0};
-    if (!(*sink)->submit(std::move(image), info)) std::exit(1);
+    if (!(*sink)->submit(std::move(image), info, std::move(*finisher))) std::exit(1);
   }
   if (!(*sink)->finish()) std::exit(1);
   return frames / seconds(Clock::now() - start);

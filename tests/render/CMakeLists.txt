@@ -12,7 +12,7 @@ scorpius_test(render_tests
           image_compare_test.cpp camera_test.cpp nao_golden_test.cpp draw_list_test.cpp
           overlay_tessellator_test.cpp png_stream_test.cpp screen_compositor_test.cpp
           ground_overlays_test.cpp screen_tiles_test.cpp cpu_ground_test.cpp span_blend_test.cpp
-          convex_fan_test.cpp gl_framebuffer_test.cpp
+          convex_fan_test.cpp gl_framebuffer_test.cpp deferred_finish_test.cpp
           lsan_suppressions.cpp
   DEPS render render_io render_test_scenes soccer protocol nlohmann_json::nlohmann_json PNG::PNG
        ZLIB::ZLIB)
