@@ -66,10 +66,24 @@ void CpuPasses::finishChunk(Image& image, int begin, int end) const {
     finishBand(image, band, std::min(end, band + kBandRows));
 }
 
-void CpuPasses::finishAll(Image& image) const {
+void CpuPasses::groundAndOpaque(Image& image, int begin, int end) {
+  if (ground && (end - groundDone_ >= kChunkRows || end >= image.height)) {
+    ground->drawRows(image, groundDone_, end);
+    for (int band = groundDone_; band < end; band += kBandRows)
+      makeOpaque(image, band, std::min(end, band + kBandRows));
+    groundDone_ = end;
+    return;
+  }
+  if (!ground) makeOpaque(image, begin, end);
+}
+
+void CpuPasses::labelsAndScreen(Image& image) const {
   beginFrame(image.width, image.height);
-  for (int chunk = 0; chunk < image.height; chunk += kChunkRows)
-    finishChunk(image, chunk, std::min(image.height, chunk + kChunkRows));
+  for (int band = 0; band < image.height; band += kBandRows) {
+    const int end = std::min(image.height, band + kBandRows);
+    if (labels) labels->drawRows(image, band, end);
+    if (screen) screen->drawRows(image, band, end);
+  }
 }
 
 FrameFinisher::FrameFinisher(CpuPasses passes, std::unique_ptr<FrameBatches> batches,
@@ -82,7 +96,7 @@ FrameFinisher::~FrameFinisher() {
 }
 
 void FrameFinisher::finish(Image& image) {
-  passes_.finishAll(image);
+  passes_.labelsAndScreen(image);
 }
 
 }  // namespace scorpius::render

@@ -4,11 +4,14 @@
 // player numbers and HUD, the screen overlays, and alpha 255.
 //
 // Renderer::renderInto runs them band by band during the read-back, while the rows are in the
-// cache. Renderer::renderDeferred hands them, with the vertex batches they draw from, to a
-// FrameFinisher, which runs them later on another thread (the PNG sink's worker) while the
-// renderer draws the next frame: the replay's render thread is its bottleneck, and the
-// encoder's core idles most of each frame (docs/performance.md, session 10). Either way the
-// same code draws the same rows in the same order, so the frames are the same bytes.
+// cache. Renderer::renderDeferred runs the ground overlays and alpha there too, and hands the
+// labels and the screen overlays, with the vertex batches they draw from, to a FrameFinisher,
+// which runs them later on another thread (the PNG sink's worker) while the renderer draws the
+// next frame: the replay's render thread is its bottleneck, and the encoder's core idles most
+// of each frame (docs/performance.md, session 10). Those two passes touch only their own
+// pixels, where a whole-image pass on the other core would read the frame from this core's
+// cache. The labels' and screen overlays' colours do not depend on the alpha under them and
+// alpha 255 stays 255, so the frames are the same bytes either way.
 
 #include <memory>
 #include <mutex>
@@ -53,8 +56,14 @@ struct CpuPasses {
   // Every pass on rows [begin, end): the ground overlays at once (a triangle pays its edges'
   // set-up once per call), then band by band.
   void finishChunk(Image& image, int begin, int end) const;
-  // The whole image, chunk by chunk (GlFramebuffer::kReadRows rows each).
-  void finishAll(Image& image) const;
+  // The deferred split. During the read-back, on one band of rows [begin, end): the ground
+  // overlays (with the whole chunk when `end` closes one, as finishChunk) and alpha 255.
+  void groundAndOpaque(Image& image, int begin, int end);
+  // Later, on the whole image: the labels and the screen overlays, band by band.
+  void labelsAndScreen(Image& image) const;
+
+ private:
+  int groundDone_ = 0;  // rows the ground pass has drawn (groundAndOpaque)
 };
 
 // A frame's CPU passes with the batches they draw; the batches go back to `pool` when it dies.

@@ -405,8 +405,17 @@ Status Renderer::drawFrame(const Frame& frame, const DrawList& overlays, Image& 
                                                          ScreenCompositor::OnFieldOnly{});
     }
   }
-  if (!anyPass || deferred != nullptr) {
+  if (!anyPass) {
     g.framebuffer.readInto(out);
+  } else if (deferred != nullptr) {
+    // The ground overlays and alpha stay here, on the rows just read back; the labels and the
+    // screen overlays, which touch only their own pixels, go to the finisher. Their colours do
+    // not depend on the alpha under them, and alpha 255 stays 255, so the bytes are the same.
+    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
+      passes.groundAndOpaque(image, begin, end);
+    });
+    passes.ground.reset();
+    *deferred = std::move(passes);
   } else {
     // The ground pass takes the bands read back eight at a time: a triangle pays its edges'
     // set-up (six divisions) once per call that reaches it, and a ground frame has some 2 000
@@ -423,7 +432,6 @@ Status Renderer::drawFrame(const Frame& frame, const DrawList& overlays, Image& 
       groundDone = end;
     });
   }
-  if (deferred != nullptr && anyPass) *deferred = std::move(passes);
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) return Error{"render: GL error 0x" + std::to_string(error)};
   return Ok{};
