@@ -28,7 +28,6 @@ namespace scorpius::render {
 namespace {
 
 constexpr int kContextSize_px = 16;  // the context's own framebuffer is never drawn into
-constexpr int kReadBandRows = GlFramebuffer::kBandRows;
 constexpr int kGroundChunkRows = GlFramebuffer::kReadRows;  // one glReadPixels call
 
 bool sameField(const FieldGeometry& a, const FieldGeometry& b) {
@@ -411,9 +410,8 @@ Status Renderer::drawFrame(const Frame& frame, const DrawList& overlays, Image& 
     // The ground overlays and alpha stay here, on the rows just read back; the labels and the
     // screen overlays, which touch only their own pixels, go to the finisher. Their colours do
     // not depend on the alpha under them, and alpha 255 stays 255, so the bytes are the same.
-    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
-      passes.groundAndOpaque(image, begin, end);
-    });
+    g.framebuffer.readInto(
+        out, [&](Image& image, int begin, int end) { passes.groundAndOpaque(image, begin, end); });
     passes.ground.reset();
     *deferred = std::move(passes);
   } else {

@@ -39,7 +39,8 @@ std::unique_ptr<Renderer> makeRenderer(bool cpuScreen) {
 // off), over a kick-off whose players carry their numbers.
 DrawList overlaysOfFrame(int i) {
   DrawList list;
-  const double shift = 0.4 * (i / 2);
+  const int step = i / 2;  // the ground moves every other frame
+  const double shift = 0.4 * step;
   list.setSpace(Space::World);
   list.addConvexPolyFilled({V(-12.3 + shift, -8.1, 0), V(-4.2 + shift, -8.6, 0), V(-4.7, -3.3, 0)},
                            {0.2f, 0.4f, 1.0f, 0.35f});
@@ -140,7 +141,7 @@ TEST(DeferredFinish, TheSinkFinishesInSubmissionOrderWithTwoEncoders) {
   std::atomic<int> running{0};
   constexpr int kFrames = 24;
   for (int i = 0; i < kFrames; ++i) {
-    Image image{64, 48, std::vector<std::uint8_t>(64U * 48U * 4U, 255)};
+    Image image{64, 48, std::vector<std::uint8_t>(std::size_t{64} * 48 * 4, 255)};
     auto finisher = std::make_unique<RecordingFinisher>(i, order, mutex, running);
     FrameInfo info;
     info.cycle = static_cast<std::uint64_t>(i);
