@@ -23,13 +23,7 @@ using V = Eigen::Vector3d;
 
 std::unique_ptr<Renderer> makeRenderer(CameraKind camera, bool cpu, int width = 1280,
                                        int height = 720) {
-  RenderOptions options = testRenderOptions(camera);
-  options.cpuScreenOverlays = cpu;
-  options.width = width;
-  options.height = height;
-  auto renderer = Renderer::create(options);
-  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
-  return renderer.ok() ? std::move(*renderer) : nullptr;
+  return makeTestRenderer(camera, cpu, width, height);
 }
 
 Image renderOnce(Renderer& renderer, const Frame& frame, const DrawList& list) {

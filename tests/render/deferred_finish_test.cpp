@@ -27,11 +27,7 @@ using V = Eigen::Vector3d;
 namespace fs = std::filesystem;
 
 std::unique_ptr<Renderer> makeRenderer(bool cpuScreen) {
-  RenderOptions options = testRenderOptions(CameraKind::Broadcast);
-  options.cpuScreenOverlays = cpuScreen;
-  auto renderer = Renderer::create(options);
-  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
-  return renderer.ok() ? std::move(*renderer) : nullptr;
+  return makeTestRenderer(CameraKind::Broadcast, cpuScreen);
 }
 
 // Frame `i` of a run: ground shapes that move every other frame (the ground pass), a panel

@@ -19,11 +19,7 @@ namespace {
 using V = Eigen::Vector3d;
 
 std::unique_ptr<Renderer> makeRenderer(bool cpu) {
-  RenderOptions options = testRenderOptions(CameraKind::TopDown);
-  options.cpuScreenOverlays = cpu;
-  auto renderer = Renderer::create(options);
-  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
-  return renderer.ok() ? std::move(*renderer) : nullptr;
+  return makeTestRenderer(CameraKind::TopDown, cpu);
 }
 
 Image renderWith(Renderer& renderer, const Frame& frame, const DrawList& list, CameraKind camera) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -147,6 +148,20 @@ RenderOptions testRenderOptions(CameraKind camera) {
   options.camera = camera;
   options.assetDir = SCORPIUS_ASSET_DIR;
   return options;
+}
+
+std::unique_ptr<Renderer> makeTestRenderer(CameraKind camera, bool cpuScreen, int width,
+                                           int height) {
+  RenderOptions options = testRenderOptions(camera);
+  options.cpuScreenOverlays = cpuScreen;
+  options.width = width;
+  options.height = height;
+  auto renderer = Renderer::create(options);
+  if (!renderer) {
+    std::fprintf(stderr, "makeTestRenderer: %s\n", renderer.error().message.c_str());
+    return nullptr;
+  }
+  return std::move(*renderer);
 }
 
 Image patternedImage(int width, int height, std::uint8_t alpha) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 
 #include "render/draw_list.h"
 #include "render/renderer.h"
@@ -23,6 +24,11 @@ DrawList overlaySampler();
 DrawList busyOverlays(const Frame& frame, double phase);
 
 RenderOptions testRenderOptions(CameraKind camera);
+
+// A renderer with testRenderOptions(camera), `cpuScreen` as RenderOptions::cpuScreenOverlays
+// and that size; null, with the reason on stderr, when it cannot be made.
+std::unique_ptr<Renderer> makeTestRenderer(CameraKind camera, bool cpuScreen, int width = 1280,
+                                           int height = 720);
 
 // An image to draw overlays over that is not flat: every colour channel varies along both
 // axes; every alpha is `alpha` (0: the bare field the ground pass blends onto).
