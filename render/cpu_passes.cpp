@@ -54,27 +54,23 @@ void CpuPasses::beginFrame(int width, int height) const {
   if (screen) screenTiles->beginFrame(width, height);
 }
 
-void CpuPasses::finishBand(Image& image, int begin, int end) const {
-  if (labels) labels->drawRows(image, begin, end);
-  if (screen) screen->drawRows(image, begin, end);
-  makeOpaque(image, begin, end);
-}
-
-void CpuPasses::finishChunk(Image& image, int begin, int end) const {
-  if (ground) ground->drawRows(image, begin, end);
-  for (int band = begin; band < end; band += kBandRows)
-    finishBand(image, band, std::min(end, band + kBandRows));
-}
-
-void CpuPasses::groundAndOpaque(Image& image, int begin, int end) {
-  if (ground && (end - groundDone_ >= kChunkRows || end >= image.height)) {
-    ground->drawRows(image, groundDone_, end);
-    for (int band = groundDone_; band < end; band += kBandRows)
-      makeOpaque(image, band, std::min(end, band + kBandRows));
-    groundDone_ = end;
+void CpuPasses::readBand(Image& image, int begin, int end, bool deferred) {
+  const auto finishBands = [&](int first, int last) {
+    for (int band = first; band < last; band += kBandRows) {
+      const int bandEnd = std::min(last, band + kBandRows);
+      if (!deferred && labels) labels->drawRows(image, band, bandEnd);
+      if (!deferred && screen) screen->drawRows(image, band, bandEnd);
+      makeOpaque(image, band, bandEnd);
+    }
+  };
+  if (!ground) {
+    finishBands(begin, end);
     return;
   }
-  if (!ground) makeOpaque(image, begin, end);
+  if (end - groundDone_ < kChunkRows && end < image.height) return;
+  ground->drawRows(image, groundDone_, end);
+  finishBands(groundDone_, end);
+  groundDone_ = end;
 }
 
 void CpuPasses::labelsAndScreen(Image& image) const {

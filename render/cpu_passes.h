@@ -51,19 +51,18 @@ struct CpuPasses {
 
   // Before the first rows of a frame: the tile caches learn its size.
   void beginFrame(int width, int height) const;
-  // Labels, screen overlays and alpha on rows [begin, end) of one band.
-  void finishBand(Image& image, int begin, int end) const;
-  // Every pass on rows [begin, end): the ground overlays at once (a triangle pays its edges'
-  // set-up once per call), then band by band.
-  void finishChunk(Image& image, int begin, int end) const;
-  // The deferred split. During the read-back, on one band of rows [begin, end): the ground
-  // overlays (with the whole chunk when `end` closes one, as finishChunk) and alpha 255.
-  void groundAndOpaque(Image& image, int begin, int end);
-  // Later, on the whole image: the labels and the screen overlays, band by band.
+  // During the read-back, once rows [begin, end) of a band are in: without a ground pass that
+  // band at once; with one, nothing until `end` closes a chunk of GlFramebuffer::kReadRows rows
+  // (or the image), then the ground overlays on the whole chunk (a triangle pays its edges'
+  // set-up, six divisions, once per call; 128 rows at 1280 px stay in L2) and its bands. A band
+  // gets the labels, the screen overlays and alpha 255; `deferred`, alpha only.
+  void readBand(Image& image, int begin, int end, bool deferred);
+  // A deferred frame, later, on the whole image: the labels and the screen overlays, band by
+  // band.
   void labelsAndScreen(Image& image) const;
 
  private:
-  int groundDone_ = 0;  // rows the ground pass has drawn (groundAndOpaque)
+  int groundDone_ = 0;  // rows the ground pass has drawn (readBand)
 };
 
 // A frame's CPU passes with the batches they draw; the batches go back to `pool` when it dies.

@@ -28,7 +28,6 @@ namespace scorpius::render {
 namespace {
 
 constexpr int kContextSize_px = 16;  // the context's own framebuffer is never drawn into
-constexpr int kGroundChunkRows = GlFramebuffer::kReadRows;  // one glReadPixels call
 
 bool sameField(const FieldGeometry& a, const FieldGeometry& b) {
   return a.length_m == b.length_m && a.width_m == b.width_m && a.goalWidth_m == b.goalWidth_m &&
@@ -406,29 +405,19 @@ Status Renderer::drawFrame(const Frame& frame, const DrawList& overlays, Image& 
   }
   if (!anyPass) {
     g.framebuffer.readInto(out);
-  } else if (deferred != nullptr) {
-    // The ground overlays and alpha stay here, on the rows just read back; the labels and the
-    // screen overlays, which touch only their own pixels, go to the finisher. Their colours do
-    // not depend on the alpha under them, and alpha 255 stays 255, so the bytes are the same.
-    g.framebuffer.readInto(
-        out, [&](Image& image, int begin, int end) { passes.groundAndOpaque(image, begin, end); });
-    passes.ground.reset();
-    *deferred = std::move(passes);
   } else {
-    // The ground pass takes the bands read back eight at a time: a triangle pays its edges'
-    // set-up (six divisions) once per call that reaches it, and a ground frame has some 2 000
-    // triangles, most of them taller than a band; 128 rows (640 KiB at 1280 px) stay in L2.
-    passes.beginFrame(options_.width, options_.height);
-    int groundDone = 0;
-    g.framebuffer.readInto(out, [&](Image& image, int begin, int end) {
-      if (!passes.ground) {
-        passes.finishBand(image, begin, end);
-        return;
-      }
-      if (end - groundDone < kGroundChunkRows && end < image.height) return;
-      passes.finishChunk(image, groundDone, end);
-      groundDone = end;
-    });
+    // Deferred, the ground overlays and alpha stay here, on the rows just read back; the labels
+    // and the screen overlays, which touch only their own pixels, go to the finisher. Their
+    // colours do not depend on the alpha under them, and alpha 255 stays 255, so the bytes are
+    // the same.
+    const bool later = deferred != nullptr;
+    if (!later) passes.beginFrame(options_.width, options_.height);
+    g.framebuffer.readInto(
+        out, [&](Image& image, int begin, int end) { passes.readBand(image, begin, end, later); });
+    if (later) {
+      passes.ground.reset();
+      *deferred = std::move(passes);
+    }
   }
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) return Error{"render: GL error 0x" + std::to_string(error)};
