@@ -40,7 +40,9 @@ void addRenderOptions(CLI::App& cmd, RenderCliArgs& args, bool outRequired) {
   cmd.add_option("--camera", args.camera, "top | broadcast | goal-left | goal-right | ball")
       ->capture_default_str();
   cmd.add_flag("--msaa", args.msaa, "4x multisampling (about 3x slower)");
-  cmd.add_option("--png-level", args.pngLevel, "zlib level 0-9 of the frames")
+  cmd.add_option(
+         "--png-level", args.pngLevel,
+         "Compression 0-9 on zlib's scale: 0 stores, 1-3 ISA-L (fastest), 4-9 libdeflate (smaller)")
       ->check(CLI::Range(0, 9))
       ->capture_default_str();
   cmd.add_option("--encoders", args.encoderThreads, "PNG encoder threads")
