@@ -71,6 +71,8 @@ Result<TournamentPlan> planFor(const TournamentArgs& args) {
   auto params = simParamsFor(args.profile);
   if (!params) return params.error();
   plan.params = std::move(params).value();
+  plan.setup.profile = plan.params.profile.name;
+  plan.serverProfile = args.profile;
   plan.assetDir = args.assetDir.empty() ? defaultAssetDir() : args.assetDir;
   // Check both specs now, so a typo fails before any match runs.
   if (auto a = parseTeamSpec(args.left, plan.assetDir); !a) {

@@ -25,6 +25,7 @@ Result<MatchConfig> configFor(const TournamentPlan& plan, std::uint64_t seed) {
   c.left = std::move(leftSpec).value();
   c.right = std::move(rightSpec).value();
   if (c.left.name == c.right.name) c.right.name += "2";  // the server needs two team names
+  c.left.serverProfile = c.right.serverProfile = plan.serverProfile;
   // A tournament reads the traces' strategies only, never their predicted ball paths: the
   // same matches without computing them (TeamConfig::ballPathsInTraces, docs/team.md).
   c.left.ballPathsInTraces = c.right.ballPathsInTraces = false;

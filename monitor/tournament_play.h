@@ -19,6 +19,9 @@ struct TournamentPlan {
   std::vector<std::uint64_t> seeds;
   sim::SimParams params;
   std::string assetDir;
+  // The profile file the server was made from (empty: the embedded default). Both teams play
+  // with that server's body too, as in `scorpius match --profile`.
+  std::string serverProfile;
 };
 
 // One match, with the per-section strategy counts and goal times that MatchStats lacks.

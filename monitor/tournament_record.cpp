@@ -121,6 +121,7 @@ std::string resultsJson(const TournamentResults& results) {
                             {"team_a", results.setup.teamA},
                             {"team_b", results.setup.teamB},
                             {"seconds", results.setup.seconds},
+                            {"profile", results.setup.profile},
                             {"matches", matches}};
   return j.dump(1) + "\n";
 }
@@ -137,6 +138,7 @@ Result<TournamentResults> parseResultsJson(std::string_view text, const std::str
     r.setup.teamA = j.at("team_a").get<std::string>();
     r.setup.teamB = j.at("team_b").get<std::string>();
     r.setup.seconds = j.at("seconds").get<double>();
+    r.setup.profile = j.value("profile", std::string("embedded"));
     for (const nlohmann::json& m : j.at("matches")) {
       ++index;
       r.matches.push_back(matchFrom(m));
@@ -177,9 +179,10 @@ Result<TournamentResults> mergeResults(const std::vector<TournamentResults>& par
   for (const TournamentResults& part : parts) {
     const TournamentSetup& s = part.setup;
     if (s.teamA != merged.setup.teamA || s.teamB != merged.setup.teamB ||
-        s.seconds != merged.setup.seconds) {
-      return Error{"tournament-merge: runs differ in teams or seconds (" + s.teamA + " vs " +
-                   s.teamB + ", " + std::to_string(s.seconds) + " s)"};
+        s.seconds != merged.setup.seconds || s.profile != merged.setup.profile) {
+      return Error{"tournament-merge: runs differ in teams, seconds or profile (" + s.teamA +
+                   " vs " + s.teamB + ", " + std::to_string(s.seconds) + " s, profile " +
+                   s.profile + ")"};
     }
     merged.matches.insert(merged.matches.end(), part.matches.begin(), part.matches.end());
   }

@@ -47,6 +47,9 @@ struct TournamentSetup {
   std::string teamA = "scorpius";
   std::string teamB = "baseline";
   double seconds = 600.0;  // game seconds per match
+  // The server profile's name (assets/profiles/*.json "name"); files from before the key
+  // existed were all played on the embedded one.
+  std::string profile = "embedded";
 };
 
 struct TournamentResults {

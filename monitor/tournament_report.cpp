@@ -33,10 +33,12 @@ std::string meanCi(const stats::MeanInterval& ci) {
   return fixed(ci.mean) + " " + ciText(ci);
 }
 
+constexpr const char* kMainProfile = "embedded";  // every table but the keeper study's
+
 const TournamentResults* findRun(const std::vector<TournamentResults>& runs, const std::string& a,
-                                 const std::string& b) {
+                                 const std::string& b, const std::string& profile = kMainProfile) {
   for (const TournamentResults& r : runs) {
-    if (r.setup.teamA == a && r.setup.teamB == b) return &r;
+    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == profile) return &r;
   }
   return nullptr;
 }
@@ -157,7 +159,7 @@ std::string ablationBlock(const std::vector<TournamentResults>& runs) {
   std::vector<std::string> variants;
   for (const TournamentResults& r : runs) {
     const std::string& a = r.setup.teamA;
-    if (a.find(':') != std::string::npos &&
+    if (r.setup.profile == kMainProfile && a.find(':') != std::string::npos &&
         std::find(variants.begin(), variants.end(), a) == variants.end()) {
       variants.push_back(a);
     }
@@ -170,6 +172,29 @@ std::string ablationBlock(const std::vector<TournamentResults>& runs) {
   for (const std::string& v : variants) {
     out << "| " << v << " |" << ablationCells(findRun(runs, v, "baseline"))
         << ablationCells(findRun(runs, v, "scorpius")) << "\n";
+  }
+  return out.str();
+}
+
+// Against the baseline on every other server profile that has runs (the full team and its
+// ablations), after the full team's main run: how much of the result the goalie decides.
+std::string keeperBlock(const std::vector<TournamentResults>& runs) {
+  std::vector<const TournamentResults*> rows;
+  if (const TournamentResults* main = findRun(runs, "scorpius", "baseline")) rows.push_back(main);
+  for (const TournamentResults& r : runs) {
+    if (r.setup.profile != kMainProfile && r.setup.teamB == "baseline") rows.push_back(&r);
+  }
+  std::ostringstream out;
+  out << "| Team A | server profile | matches | GF | GA | difference [95% CI] | "
+         "won / drawn / lost | Wilcoxon p | shots per match (A / B) |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+  for (const TournamentResults* r : rows) {
+    const TournamentSummary s = summarize(*r);
+    out << "| " << r->setup.teamA << " | " << r->setup.profile << " | " << s.matches << " | "
+        << fixed(s.goalsFor.mean) << " | " << fixed(s.goalsAgainst.mean) << " | "
+        << meanCi(s.goalDifference) << " | " << s.wins << " / " << s.draws << " / " << s.losses
+        << " | " << pValue(s.wilcoxon.pTwoSided) << " | " << fixed(s.a.meanShots, 1) << " / "
+        << fixed(s.b.meanShots, 1) << " |\n";
   }
   return out.str();
 }
@@ -213,8 +238,9 @@ Result<std::string> goalMatchArgs(const TournamentResults& main) {
       const double t = scorer.goalTimes_s.front();
       const std::string& left = m.swapped ? main.setup.teamB : main.setup.teamA;
       const std::string& right = m.swapped ? main.setup.teamA : main.setup.teamB;
-      return "--seed " + std::to_string(m.seed) + " --left " + left + " --right " + right +
-             " --at " + fixed(t, 2);
+      std::string args = "--seed " + std::to_string(m.seed);
+      args.append(" --left ").append(left).append(" --right ").append(right);
+      return args.append(" --at ").append(fixed(t, 2));
     }
   }
   return Error{"tournament-report: no goal in " + std::to_string(main.matches.size()) + " matches"};
@@ -233,7 +259,8 @@ Result<std::string> fillResultsDoc(std::string_view doc,
       {"summary", [&] { return summaryBlock(*main); }},
       {"passes", [&] { return passesBlock(*main); }},
       {"strategy", [&] { return strategyBlock(*main); }},
-      {"ablation", [&] { return ablationBlock(runs); }}};
+      {"ablation", [&] { return ablationBlock(runs); }},
+      {"keeper", [&] { return keeperBlock(runs); }}};
   for (const auto& [name, body] : blocks) {
     if (Status s = replaceBlock(out, name, body()); !s) return s.error();
   }

@@ -111,6 +111,7 @@ std::string summaryJson(const TournamentResults& results) {
       {"team_a", results.setup.teamA},
       {"team_b", results.setup.teamB},
       {"seconds", results.setup.seconds},
+      {"profile", results.setup.profile},
       {"matches", s.matches},
       {"seeds", seeds},
       {"wins", s.wins},
@@ -134,7 +135,9 @@ void printSummary(const TournamentResults& results, std::ostream& out) {
   const TournamentSummary s = summarize(results);
   char line[256];
   out << "scorpius tournament: " << results.setup.teamA << " vs " << results.setup.teamB << ", "
-      << s.matches << " matches of " << results.setup.seconds << " s\n";
+      << s.matches << " matches of " << results.setup.seconds << " s";
+  if (results.setup.profile != "embedded") out << " on profile " << results.setup.profile;
+  out << "\n";
   auto interval = [&](const char* what, const stats::MeanInterval& ci) {
     std::snprintf(line, sizeof line, "  %-16s %6.2f  95%% CI [%.2f, %.2f]\n", what, ci.mean,
                   ci.low(), ci.high());

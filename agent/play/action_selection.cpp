@@ -87,6 +87,7 @@ Verdict checkIntercept(const SelectionInputs& in) {
 
 Verdict checkRun(const SelectionInputs& in) {
   if (!in.attackEnabled) return {false, "attacking runs switched off"};
+  if (!in.keeperCoversGoal) return {false, "their keeper leaves the mouth open: no waiting"};
   if (in.hasRunSpot) return {true, "attack: wait at the finishing spot"};
   return {false, "no finishing spot: not an attacker or ball short of the attacking third"};
 }

@@ -47,8 +47,9 @@ struct SelectionInputs {
   bool attackEnabled = false;
   int shotPassCandidate = -1;  // PassTrace candidate whose receiver would have a shot
   std::string_view shotPassReason{};
-  bool hasRunSpot = false;     // an attacker's finishing spot applies (attack_play.h)
-  int blockedShotTarget = -1;  // GoodToGoal: the keeper's slowest target (ShootAnyway)
+  bool hasRunSpot = false;       // an attacker's finishing spot applies (attack_play.h)
+  int blockedShotTarget = -1;    // GoodToGoal: the keeper's slowest target (ShootAnyway)
+  bool keeperCoversGoal = true;  // their keeper's reach spans the mouth (attack_play.h)
 };
 
 struct Verdict {

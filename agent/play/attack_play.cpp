@@ -105,6 +105,11 @@ int blockedShotTarget(const WorldModel& wm, const ShootTrace& shoot, const Attac
   return best;
 }
 
+bool keeperCoversGoal(const FieldGeometry& field, double goalieReach_m) {
+  constexpr double kBallRadius_m = 0.042;
+  return goalieReach_m >= field.goalWidth_m / 2.0 - kBallRadius_m;
+}
+
 std::optional<Eigen::Vector2d> finishingSpot(const FieldGeometry& field, const FormationSlot& slot,
                                              const Eigen::Vector2d& ball, const AttackParams& a) {
   if (slot.role != Role::Attacker || !ball.allFinite() || ball.x() < a.runFromX_m) {

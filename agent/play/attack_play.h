@@ -44,6 +44,14 @@ struct ShotPass {
 [[nodiscard]] int blockedShotTarget(const WorldModel& wm, const ShootTrace& shoot,
                                     const AttackParams& a);
 
+// Whether their keeper on his guard spot reaches a ball just inside either post: his catch
+// reach is at least half the goal width less the ball's radius. Only then do the attackers
+// wait at their finishing spots for a cut-back (Run). Against a smaller keeper a direct shot
+// is the better chance, and two attackers waiting at his line are two players short in
+// midfield: on the paper's keeper (0.324 m) the runs cost about two goals a half
+// (docs/results.md, the keeper study).
+[[nodiscard]] bool keeperCoversGoal(const FieldGeometry& field, double goalieReach_m);
+
 // An attacker's finishing spot while the ball is beyond runFromX_m, else nullopt (own frame).
 [[nodiscard]] std::optional<Eigen::Vector2d> finishingSpot(const FieldGeometry& field,
                                                            const FormationSlot& slot,

@@ -270,7 +270,8 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            shotPass.candidate,
                            shotPass.reason,
                            s.runSpot.has_value(),
-                           blockedShot};
+                           blockedShot,
+                           keeperCoversGoal(wm.field, p.players.goalieReach_m)};
   // The checks go straight into the trace (nothing else writes trace.checks on this path).
   const std::size_t firstCheck = trace.checks.size();
   Selection sel = selectAction(in, trace.checks);

@@ -49,7 +49,7 @@ Result<PlayAssets> teamAssets(const TeamConfig& config, const TeamEngines* share
   if (!config.serverProfile.empty()) {  // the body of the server we play on (team_config.h)
     auto body = loadBodyForServerProfile(config.serverProfile, assets->params.body);
     if (!body) return body.error();
-    assets->params.body = body.value();
+    assets->params = withServerBody(assets->params, body.value());
   }
   return std::move(*assets);
 }

@@ -1,6 +1,7 @@
 #include "agent/team/team_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -95,6 +96,16 @@ Result<BodyParams> loadBodyForServerProfile(const std::string& path, const BodyP
   std::ostringstream text;
   text << in.rdbuf();
   return bodyForServerProfile(text.str(), "server profile " + path, base);
+}
+
+AgentParams withServerBody(AgentParams params, const BodyParams& body) {
+  // The embedded profile gives agent.json's own reach up to rounding (0.22 + 0.042 + 0.8);
+  // below this the goalie belief stays bit for bit agent.json's, and so do its matches.
+  constexpr double kSameReach_m = 1e-9;
+  const double shift = body.catchReach_m - params.body.catchReach_m;
+  if (std::abs(shift) > kSameReach_m) params.players.goalieReach_m += shift;
+  params.body = body;
+  return params;
 }
 
 std::string_view teamKindName(TeamKind k) {

@@ -60,6 +60,13 @@ struct TeamConfig {
 [[nodiscard]] Result<BodyParams> loadBodyForServerProfile(const std::string& path,
                                                           const BodyParams& base);
 
+// `params` playing on a server with `body` (from bodyForServerProfile). agent.json describes
+// the embedded profile, so where the server's catch reach differs from agent.json's, the
+// opponent goalie's reach that the shoot and pass DMs assume (players.goalieReach_m) moves by
+// the same amount: on the stock server (1.842 m) our shooters know his longer arm, on a
+// smaller keeper his shorter one. The embedded profile leaves every number as it was.
+[[nodiscard]] AgentParams withServerBody(AgentParams params, const BodyParams& body);
+
 // The two teams as the issue defines them; both play the same formation and skills.
 [[nodiscard]] TeamConfig scorpiusTeam(std::string name, std::string assetDir);
 [[nodiscard]] TeamConfig baselineTeam(std::string name, std::string assetDir);

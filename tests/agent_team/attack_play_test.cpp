@@ -21,6 +21,7 @@ namespace {
 
 std::vector<std::string> names(const std::vector<CheckTrace>& checks) {
   std::vector<std::string> n;
+  n.reserve(checks.size());
   for (const auto& c : checks) n.push_back(c.name + (c.applies ? "+" : "-"));
   return n;
 }
@@ -29,7 +30,7 @@ using Names = std::vector<std::string>;
 
 // Ball on the right wing near their line, keeper on the near post; receiver #10 free at the
 // far side of the goal mouth.
-WorldModel wingPlay(Eigen::Vector2d keeper) {
+WorldModel wingPlay(const Eigen::Vector2d& keeper) {
   WorldModel wm = onTheBall({12.7, 4.0}, {13.0, 4.0});
   add(wm.opponents, Side::Right, 1, keeper);
   add(wm.teammates, Side::Left, 10, {12.5, -1.5});
@@ -168,6 +169,28 @@ TEST(AttackPlay, AttackersTakeTheirFinishingSpotsInTheAttackingThird) {
   std::vector<CheckTrace> checks;
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Run);
   EXPECT_EQ(names(checks), (Names{"Intercept-", "Run+"}));
+
+  // A keeper who leaves the mouth open is shot at, not waited for: nobody runs.
+  si.keeperCoversGoal = false;
+  checks.clear();
+  EXPECT_EQ(selectAction(si, checks).action, PlayAction::Position);
+  ASSERT_GE(checks.size(), 2U);
+  EXPECT_EQ(checks[1].name, "Run");
+  EXPECT_FALSE(checks[1].applies);
+  EXPECT_NE(checks[1].reason.find("leaves the mouth open"), std::string::npos);
+}
+
+// The runs wait for a cut-back only where a keeper on his line reaches a ball inside either
+// post (2.1 m goal: 1.008 m of reach), as the embedded (1.06 m) and stock (1.84 m) keepers do
+// and the paper's (0.324 m) does not.
+TEST(AttackPlay, OnlyAKeeperWhoCoversTheMouthIsWaitedFor) {
+  const FieldGeometry field;
+  ASSERT_DOUBLE_EQ(field.goalWidth_m, 2.1);
+  EXPECT_TRUE(keeperCoversGoal(field, 1.06));
+  EXPECT_TRUE(keeperCoversGoal(field, 1.84));
+  EXPECT_TRUE(keeperCoversGoal(field, 1.008));
+  EXPECT_FALSE(keeperCoversGoal(field, 1.0));
+  EXPECT_FALSE(keeperCoversGoal(field, 0.322));
 }
 
 }  // namespace

@@ -57,6 +57,30 @@ TEST(ServerProfileBody, EmbeddedProfileReproducesAgentJsonsBody) {
   EXPECT_NEAR(b->maxKickDegree_rad, base.maxKickDegree_rad, 1e-12);  // 45 < the clamp of 50
 }
 
+// The shooters' belief of the opponent keeper's reach follows the server's catch reach; on the
+// embedded profile it stays agent.json's number exactly (the embedded matches do not change).
+TEST(ServerProfileBody, TheOpponentKeepersReachFollowsTheServersCatch) {
+  const AgentParams base = shipped();
+  const auto on = [&](const char* profile) {
+    auto b = loadBodyForServerProfile(kAssets + "/profiles/" + profile, base.body);
+    EXPECT_TRUE(b.ok()) << profile;
+    return withServerBody(base, b.ok() ? b.value() : base.body);
+  };
+  const AgentParams embedded = on("embedded.json");
+  EXPECT_EQ(embedded.players.goalieReach_m, base.players.goalieReach_m);
+  const AgentParams stock = on("rcssserver3d-0.7.3-sphere.json");
+  EXPECT_NEAR(stock.players.goalieReach_m, base.players.goalieReach_m + (1.842 - 1.062), 1e-9);
+  EXPECT_NEAR(stock.body.catchReach_m, 1.842, 1e-9);
+  // The paper's keeper: 0.324 m, 15.5 % of the 2.1 m goal as 1.131 m was of a 7.32 m one.
+  const AgentParams paper = on("embedded-paper-keeper.json");
+  EXPECT_NEAR(paper.body.catchReach_m, 0.324, 1e-9);
+  EXPECT_NEAR(paper.body.catchReach_m / 2.1, 1.131 / 7.32, 0.001);
+  EXPECT_NEAR(paper.players.goalieReach_m, base.players.goalieReach_m - (1.062 - 0.324), 1e-9);
+  // Nothing else of the profile differs from the embedded one.
+  EXPECT_EQ(paper.body.kickReach_m, embedded.body.kickReach_m);
+  EXPECT_EQ(paper.body.maxSpeed_mps, embedded.body.maxSpeed_mps);
+}
+
 TEST(ServerProfileBody, BadProfilesAreRefusedNamingFileAndKey) {
   const BodyParams base;
   auto missing =

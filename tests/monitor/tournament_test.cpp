@@ -124,6 +124,43 @@ TEST(Tournament, ASwappedMatchIsReportedPerTeam) {
   EXPECT_GT(right.strategyDecisions[1] + right.strategyDecisions[2], 0U);
 }
 
+// A tournament on another server profile plays both teams with that server's body too (its
+// catch reach, and so the opponent keeper's reach the shooters assume), as `scorpius match
+// --profile` does; without it the same seed plays another match.
+TEST(Tournament, AProfilesTeamsPlayWithItsBody) {
+  const std::string profile =
+      std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded-paper-keeper.json";
+  TournamentPlan plan;
+  plan.setup = {"scorpius", "baseline", 20.0};
+  plan.params = simParamsFor(profile).value();
+  plan.assetDir = SCORPIUS_ASSET_DIR;
+  plan.serverProfile = profile;
+  const auto record = playTournamentMatch(plan, 1);
+  ASSERT_TRUE(record) << record.error().message;
+
+  const auto play = [&](const std::string& teamsProfile) {
+    MatchConfig c;
+    c.params = plan.params;
+    c.seed = 1;
+    c.seconds = plan.setup.seconds;
+    c.left = agent::scorpiusTeam("Scorpius", SCORPIUS_ASSET_DIR);
+    c.right = agent::baselineTeam("Baseline", SCORPIUS_ASSET_DIR);
+    c.left.serverProfile = c.right.serverProfile = teamsProfile;
+    auto match = EmbeddedMatch::create(c);
+    EXPECT_TRUE(match) << match.error().message;
+    while (match && !(*match)->finished()) EXPECT_TRUE((*match)->step());
+    return (*match)->stats().team(Side::Left);
+  };
+  const TeamStats withBody = play(profile);
+  EXPECT_EQ(record->a.kicks, withBody.kicks);
+  EXPECT_EQ(record->a.shots, withBody.shots);
+  EXPECT_EQ(record->a.possessionCycles, withBody.possessionCycles);
+  const TeamStats withoutBody = play("");
+  EXPECT_TRUE(withoutBody.kicks != withBody.kicks || withoutBody.shots != withBody.shots ||
+              withoutBody.possessionCycles != withBody.possessionCycles)
+      << "20 s on the paper's keeper should differ with and without the teams' body";
+}
+
 TEST(Tournament, BadInputFailsWithOneLineAndNoFiles) {
   const auto dir = test::scratchDir("tournament-bad");
   CliRun r =
@@ -157,6 +194,28 @@ TEST(Tournament, ResultFilesNameTheBadMatchAndMergeRefusesMixedRuns) {
   y.setup.seconds = 300.0;
   for (MatchRecord& m : y.matches) m.seed += 10;
   EXPECT_FALSE(mergeResults({x, y}));
+  y.setup.seconds = x.setup.seconds;
+  y.setup.profile = "embedded-paper-keeper";
+  const auto mixed = mergeResults({x, y});
+  ASSERT_FALSE(mixed);
+  EXPECT_NE(mixed.error().message.find("profile embedded-paper-keeper"), std::string::npos)
+      << mixed.error().message;
+}
+
+TEST(Tournament, ResultFilesKeepTheProfileAndOldFilesAreTheEmbeddedOnes) {
+  TournamentResults r = paperTable1();
+  r.setup.profile = "embedded-paper-keeper";
+  const auto back = parseResultsJson(resultsJson(r), "m.json");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->setup.profile, "embedded-paper-keeper");
+  EXPECT_EQ(resultsJson(*back), resultsJson(r));
+  // Files written before the key existed were all played on the embedded profile.
+  const auto old = parseResultsJson(
+      R"({"format": "scorpius-tournament 1", "team_a": "scorpius", "team_b": "baseline",
+          "seconds": 600, "matches": []})",
+      "old.json");
+  ASSERT_TRUE(old) << old.error().message;
+  EXPECT_EQ(old->setup.profile, "embedded");
 }
 
 TournamentResults asRun(TournamentResults r, const std::string& a, const std::string& b) {
@@ -167,12 +226,17 @@ TournamentResults asRun(TournamentResults r, const std::string& a, const std::st
 
 TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
   std::string doc = "# Results\n";
-  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation"}) {
+  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper"}) {
     doc += std::string("<!-- results:") + b + " -->\nold\n<!-- /results:" + b + " -->\n";
   }
   const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
   const TournamentResults variant = asRun(paperTable1(), "scorpius:-strategy", "baseline");
-  const auto filled = fillResultsDoc(doc, {main, variant});
+  // The same teams on another profile: only the keeper table reads it.
+  TournamentResults keeper = asRun(paperTable1(), "scorpius", "baseline");
+  keeper.setup.profile = "embedded-paper-keeper";
+  for (MatchRecord& m : keeper.matches) m.a.goals += 5;
+  TournamentResults keeperVariant = asRun(keeper, "scorpius:-strategy", "baseline");
+  const auto filled = fillResultsDoc(doc, {keeper, keeperVariant, main, variant});
   ASSERT_TRUE(filled) << filled.error().message;
   EXPECT_EQ(filled->find("old"), std::string::npos);
   EXPECT_NE(filled->find("| 1 | 2 | 0 | 1 (left) | 2 | 0 |"), std::string::npos) << *filled;
@@ -181,8 +245,26 @@ TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
                          " not run |"),
             std::string::npos)
       << *filled;
+  // The keeper table: the main run first, then the other profile's runs in their order.
+  const auto mainRow = filled->find(
+      "| scorpius | embedded | 5 | 2.60 | 0.60 | 2.00 [1.12, 2.88] | 5 / 0 / 0 | 0.062 |");
+  const auto keeperRow =
+      filled->find("| scorpius | embedded-paper-keeper | 5 | 7.60 | 0.60 | 7.00 [");
+  const auto variantRow = filled->find("| scorpius:-strategy | embedded-paper-keeper | 5 | 7.60");
+  ASSERT_NE(mainRow, std::string::npos) << *filled;
+  ASSERT_NE(keeperRow, std::string::npos) << *filled;
+  ASSERT_NE(variantRow, std::string::npos) << *filled;
+  EXPECT_LT(mainRow, keeperRow);
+  EXPECT_LT(keeperRow, variantRow);
+  const auto block = [&](const std::string& name) {
+    const auto from = filled->find("<!-- results:" + name + " -->");
+    return filled->substr(from, filled->find("<!-- /results:" + name + " -->") - from);
+  };
+  for (const char* b : {"table1", "summary", "ablation"}) {
+    EXPECT_EQ(block(b).find("7.60"), std::string::npos) << b << " read the keeper study's run";
+  }
   // Filling again gives the same doc: the markers stay.
-  EXPECT_EQ(fillResultsDoc(*filled, {main, variant}).value(), *filled);
+  EXPECT_EQ(fillResultsDoc(*filled, {keeper, keeperVariant, main, variant}).value(), *filled);
   const auto missing = fillResultsDoc("# no blocks\n", {main});
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("<!-- results:setup -->"), std::string::npos);
