@@ -35,10 +35,11 @@ std::string meanCi(const stats::MeanInterval& ci) {
 
 constexpr const char* kMainProfile = "embedded";  // every table but the keeper study's
 
+// The run of a against b on the main profile.
 const TournamentResults* findRun(const std::vector<TournamentResults>& runs, const std::string& a,
-                                 const std::string& b, const std::string& profile = kMainProfile) {
+                                 const std::string& b) {
   for (const TournamentResults& r : runs) {
-    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == profile) return &r;
+    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == kMainProfile) return &r;
   }
   return nullptr;
 }

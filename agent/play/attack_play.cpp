@@ -106,8 +106,7 @@ int blockedShotTarget(const WorldModel& wm, const ShootTrace& shoot, const Attac
 }
 
 bool keeperCoversGoal(const FieldGeometry& field, double goalieReach_m) {
-  constexpr double kBallRadius_m = 0.042;
-  return goalieReach_m >= field.goalWidth_m / 2.0 - kBallRadius_m;
+  return goalieReach_m >= field.goalWidth_m / 2.0 - field.ballRadius_m;
 }
 
 std::optional<Eigen::Vector2d> finishingSpot(const FieldGeometry& field, const FormationSlot& slot,
