@@ -226,7 +226,9 @@ void addTournamentCommand(CLI::App& app, ExitCode& exit) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out,-o", args->out, "Folder for matches.json, matches.csv, summary.json")
       ->required();
-  cmd->add_option("--profile", args->profile, "Server profile JSON (default: embedded)");
+  cmd->add_option("--profile", args->profile,
+                  "Server profile JSON for the server and both teams' bodies, e.g. "
+                  "assets/profiles/embedded-paper-keeper.json (default: embedded)");
   cmd->add_option("--assets", args->assetDir, "Asset folder (default: the built-in one)");
   cmd->callback([args, &exit] { exit.value = runTournament(*args); });
 }
