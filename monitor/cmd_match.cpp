@@ -42,22 +42,14 @@ struct MatchArgs {
 };
 
 Result<MatchConfig> matchConfig(const MatchArgs& args) {
-  MatchConfig c;
-  auto params = simParamsFor(args.profile);
-  if (!params) return params.error();
-  c.params = std::move(params).value();
-  c.seed = args.seed;
-  c.seconds = args.seconds;
-  const std::string assets =
-      args.render.assetDir.empty() ? defaultAssetDir() : args.render.assetDir;
-  auto left = parseTeamSpec(args.left, assets);
-  if (!left) return Error{"--left: " + left.error().message};
-  auto right = parseTeamSpec(args.right, assets);
-  if (!right) return Error{"--right: " + right.error().message};
-  if (left->name == right->name) right->name += "2";  // the server needs two team names
-  c.left = std::move(left).value();
-  c.right = std::move(right).value();
-  c.left.serverProfile = c.right.serverProfile = args.profile;  // the agents' body: that server's
+  auto config = embeddedMatchConfig({.profile = args.profile,
+                                     .seed = args.seed,
+                                     .seconds = args.seconds,
+                                     .left = args.left,
+                                     .right = args.right,
+                                     .assetDir = args.render.assetDir});
+  if (!config) return config.error();
+  MatchConfig c = std::move(config).value();
   c.logPath = args.log;
   c.tracePath = args.traces;
   if (!args.roboviz.empty()) {

@@ -19,21 +19,12 @@ constexpr double kTimeSlack_s = 1e-3;
 constexpr double kLeadIn_s = 1.0;
 
 Result<MatchConfig> embeddedConfig(const ReportSourceArgs& args, double playUntil_s) {
-  MatchConfig c;
-  auto params = simParamsFor(args.profile);
-  if (!params) return Error{"--profile: " + params.error().message};
-  c.params = std::move(params).value();
-  c.seed = args.seed;
-  c.seconds = playUntil_s;
-  const std::string assets = args.assetDir.empty() ? defaultAssetDir() : args.assetDir;
-  auto left = parseTeamSpec(args.left, assets);
-  if (!left) return Error{"--left: " + left.error().message};
-  auto right = parseTeamSpec(args.right, assets);
-  if (!right) return Error{"--right: " + right.error().message};
-  if (left->name == right->name) right->name += "2";  // as scorpius match: two team names
-  c.left = std::move(left).value();
-  c.right = std::move(right).value();
-  return c;
+  return embeddedMatchConfig({.profile = args.profile,
+                              .seed = args.seed,
+                              .seconds = playUntil_s,
+                              .left = args.left,
+                              .right = args.right,
+                              .assetDir = args.assetDir});
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace scorpius::sim {
@@ -158,30 +159,54 @@ struct PhysicsWorld::Impl {
     }
   }
 
-  void applyForces(const SimParams& p, SimState& s) {
+  // What this cycle's effectors ask for, settled once per cycle however many sub-steps it
+  // takes: the kick's step counter and the drive's battery cost run on cycles.
+  struct CycleForces {
+    bool kicking = false;
+    std::vector<char> driving;  // by slot
+  };
+  CycleForces cycleForces;
+
+  // Fills `f` (kept by the caller, so its vector is not reallocated every cycle).
+  void settleEffectors(const SimParams& p, SimState& s, CycleForces& f) const {
     auto& b = s.ball;
-    dBodyAddForce(ball, -p.ball.linearDrag_Nspm * b.vel_mps.x(),
-                  -p.ball.linearDrag_Nspm * b.vel_mps.y(), -p.ball.linearDrag_Nspm * b.vel_mps.z());
-    const Eigen::Vector3d t = -p.ball.angularDrag_Nmsprad * b.angVel_radps;
-    dBodyAddTorque(ball, t.x(), t.y(), t.z());
-    if (b.kick.stepsLeft > 0) {
-      dBodyAddForce(ball, b.kick.force_N.x(), b.kick.force_N.y(), b.kick.force_N.z());
-      dBodyAddTorque(ball, b.kick.torque_Nm.x(), b.kick.torque_Nm.y(), b.kick.torque_Nm.z());
-      --b.kick.stepsLeft;
-    }
+    f.kicking = b.kick.stepsLeft > 0;
+    if (f.kicking) --b.kick.stepsLeft;
     const auto& drive = p.profile.drive;
     const double maxZ = p.profile.effectorRadius_m + drive.maxHeightAboveRadius_m;
+    f.driving.assign(agents.size(), 0);
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (!agents[i]) continue;
       auto& a = s.agents[i];
-      const double damping = p.agent.mass_kg * drive.damping_per_s;
-      dBodyAddForce(agents[i], -damping * a.vel_mps.x(), -damping * a.vel_mps.y(), 0);
       const double cost = drive.batteryPerPowerStep * a.drive_N.norm() /
                           (p.agent.mass_kg * drive.accelPerPower_mps2);
       if (a.pos_m.z() <= maxZ && a.drive_N.squaredNorm() > 0 && a.battery >= cost) {
-        dBodyAddForce(agents[i], a.drive_N.x(), a.drive_N.y(), a.drive_N.z());
+        f.driving[i] = 1;
         a.battery -= cost;
       }
+    }
+  }
+
+  // Drags and damping from the bodies' current velocities (at the cycle's start they are the
+  // state's), then the effectors' forces; ODE clears them after every dWorldStep.
+  void applyForces(const SimParams& p, const SimState& s, const CycleForces& f) {
+    const dReal* v = dBodyGetLinearVel(ball);
+    const dReal* w = dBodyGetAngularVel(ball);
+    const double drag = p.ball.linearDrag_Nspm, spin = p.ball.angularDrag_Nmsprad;
+    dBodyAddForce(ball, -drag * v[0], -drag * v[1], -drag * v[2]);
+    dBodyAddTorque(ball, -spin * w[0], -spin * w[1], -spin * w[2]);
+    if (f.kicking) {
+      const auto& k = s.ball.kick;
+      dBodyAddForce(ball, k.force_N.x(), k.force_N.y(), k.force_N.z());
+      dBodyAddTorque(ball, k.torque_Nm.x(), k.torque_Nm.y(), k.torque_Nm.z());
+    }
+    const double damping = p.agent.mass_kg * p.profile.drive.damping_per_s;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (!agents[i]) continue;
+      const dReal* av = dBodyGetLinearVel(agents[i]);
+      dBodyAddForce(agents[i], -damping * av[0], -damping * av[1], 0);
+      const auto& d = s.agents[i].drive_N;
+      if (f.driving[i]) dBodyAddForce(agents[i], d.x(), d.y(), d.z());
     }
   }
 
@@ -193,7 +218,11 @@ struct PhysicsWorld::Impl {
       const bool agent = a == GeomKind::Agent || b == GeomKind::Agent;
       const bool net = a == GeomKind::Net || b == GeomKind::Net;
       s.mode |= dContactBounce;
-      s.mu = agent ? 0.0 : dInfinity;  // ODE default friction, as the server (ball-physics 1)
+      const bool frame = net || a == GeomKind::Goal || b == GeomKind::Goal;
+      // ODE's default infinite friction, as the server (ball-physics 1), except on the goal
+      // frame: a ball pressed into a post while on the ground cannot leave it without its post
+      // contact sliding up or down, so with infinite friction there it never moves again.
+      s.mu = agent ? 0.0 : frame ? p.goal.ballFriction : dInfinity;
       s.bounce = net ? p.goal.netBounce : p.ball.bounce;
       s.bounce_vel = p.ball.bounceMinVel_mps;
       s.soft_erp = p.ball.softErp;
@@ -206,7 +235,8 @@ struct PhysicsWorld::Impl {
     return s;
   }
 
-  std::vector<AgentSlot> collideAndStep(const SimParams& p) {
+  // Appends the slots whose sphere touched the ball (unsorted).
+  void collideAndStep(const SimParams& p, double dt, std::vector<AgentSlot>& touched) {
     found.clear();
     CollideContext ctx{&found};
     dSpaceCollide(space, &ctx, &nearCallback);
@@ -215,7 +245,6 @@ struct PhysicsWorld::Impl {
       if (x.keyB != y.keyB) return x.keyB < y.keyB;
       return x.index < y.index;
     });
-    std::vector<AgentSlot> touched;
     for (const Found& f : found) {
       const GeomKind ka = kindOf(f.geom.g1), kb = kindOf(f.geom.g2);
       dContact c{};
@@ -226,11 +255,8 @@ struct PhysicsWorld::Impl {
       if (ka == GeomKind::Ball && kb == GeomKind::Agent) touched.push_back(slotOf(f.geom.g2));
       if (kb == GeomKind::Ball && ka == GeomKind::Agent) touched.push_back(slotOf(f.geom.g1));
     }
-    dWorldStep(world, p.world.cycle_s);
+    dWorldStep(world, dt);
     dJointGroupEmpty(contacts);
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    return touched;
   }
 
   void storeState(SimState& s) const {
@@ -257,10 +283,31 @@ std::vector<AgentSlot> PhysicsWorld::step(const SimParams& params, SimState& sta
   if (!threadReady) threadReady = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
   impl_->syncAgents(params, state);
   impl_->loadState(state);
-  impl_->applyForces(params, state);
-  auto touched = impl_->collideAndStep(params);
+  impl_->settleEffectors(params, state, impl_->cycleForces);
+  const int n = ballSubsteps(params, state.ball);
+  std::vector<AgentSlot> touched;
+  for (int k = 0; k < n; ++k) {
+    impl_->applyForces(params, state, impl_->cycleForces);
+    impl_->collideAndStep(params, params.world.cycle_s / n, touched);
+  }
   impl_->storeState(state);
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   return touched;
+}
+
+int ballSubsteps(const SimParams& p, const BallBody& ball) {
+  const double travel = ball.vel_mps.norm() * p.world.cycle_s;
+  if (travel <= p.ball.radius_m) return 1;
+  // The frame's reach from the goal line: the posts and bar (2 post radii) plus the ball, and
+  // anything the ball can cover in this cycle.
+  const double reach = 2 * p.goal.postRadius_m + p.ball.radius_m + travel;
+  const Eigen::Vector3d& b = ball.pos_m;
+  const bool nearFrame = std::abs(b.x()) >= p.field.halfLength() - reach &&
+                         std::abs(b.y()) <= p.field.goalWidth_m / 2 + reach &&
+                         b.z() <= p.field.goalHeight_m + reach;
+  if (!nearFrame) return 1;
+  return std::min(kMaxBallSubsteps, static_cast<int>(std::ceil(travel / p.ball.radius_m)));
 }
 
 PhysicsCache::PhysicsCache() = default;

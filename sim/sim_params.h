@@ -38,6 +38,9 @@ struct GoalParams {  // designed (docs/simulation.md): posts outside the 2.1 m m
   double postRadius_m = 0.05;
   double netThickness_m = 0.02;
   double netBounce = 0.1;  // the net absorbs most of the ball's speed
+  // Coulomb friction of the ball on posts, bar and nets (designed; the ground keeps ODE's
+  // infinite friction): finite, so a ball wedged between a post and the ground can slide free.
+  double ballFriction = 0.5;
 };
 
 struct RuleParams {  // naosoccersim.rb (simspark-protocols.md section 6.4)

@@ -94,6 +94,7 @@ Verdict checkRun(const SelectionInputs& in) {
 
 Verdict checkMark(const SelectionInputs& in) {
   if (!in.markingEnabled) return {false, "marking switched off"};
+  if (in.ourBall) return {false, "our ball: get free for a pass, not mark"};
   const MarkTrace& m = in.phase1.mark;
   if (m.ok) return {true, "marking #" + std::to_string(m.opponent.unum)};
   return {false, std::string(refusalName(m.refusal))};

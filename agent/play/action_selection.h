@@ -5,9 +5,10 @@
 // then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
 // dribble DM found the cone safe, else ShootAnyway (full team, near their goal), else Clear.
 // Without the ball: Intercept if we are our team's nearest player to the ball (§IV.A), else Run
-// (the full team's attackers to their finishing spots, attack_play.h), else Mark, else go to the
-// strategic Position. selectAction runs the list in order, records every check it tried and stops
-// at the first that applies.
+// (the full team's attackers to their finishing spots, attack_play.h), else Mark (only while
+// our team does not own the ball, paper IV.B: with it, the others get free for a pass), else go
+// to the strategic Position. selectAction runs the list in order, records every check it tried and
+// stops at the first that applies.
 
 #include <array>
 #include <string>
@@ -50,6 +51,7 @@ struct SelectionInputs {
   bool hasRunSpot = false;       // an attacker's finishing spot applies (attack_play.h)
   int blockedShotTarget = -1;    // GoodToGoal: the keeper's slowest target (ShootAnyway)
   bool keeperCoversGoal = true;  // their keeper's reach spans the mouth (attack_play.h)
+  bool ourBall = false;          // ball ownership (paper IV.B) is ours: nobody marks
 };
 
 struct Verdict {

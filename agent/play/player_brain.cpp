@@ -256,7 +256,9 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
         blockedShot = blockedShotTarget(wm, r.shoot, assets_.params.attack);
       }
     }
-  } else if (switches_.marking && !nearest) {
+  }
+  const bool ourBall = s.ownership == static_cast<int>(BallOwnership::Ours);
+  if (!hasBall && switches_.marking && !nearest && !ourBall) {
     r.mark = findOpponentToMark(wm, inputs.markArea, inputs.markMode, p);
   }
   const SelectionInputs in{wm,
@@ -271,7 +273,8 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            shotPass.reason,
                            s.runSpot.has_value(),
                            blockedShot,
-                           keeperCoversGoal(wm.field, p.players.goalieReach_m)};
+                           keeperCoversGoal(wm.field, p.players.goalieReach_m),
+                           ourBall};
   // The checks go straight into the trace (nothing else writes trace.checks on this path).
   const std::size_t firstCheck = trace.checks.size();
   Selection sel = selectAction(in, trace.checks);

@@ -24,7 +24,8 @@ struct Selected {
 
 // The baseline's lists (attackEnabled false): the full team's attacking checks say
 // "switched off" and never apply; attack_play_test.cpp covers them switched on.
-Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool indirect = false) {
+Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool indirect = false,
+                bool ourBall = false) {
   const AgentParams p = shippedParams();
   Phase1Inputs in;
   in.markArea = {{-15, -10}, {15, 10}};
@@ -34,6 +35,7 @@ Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool in
   si.hasBall = hasBall;
   si.nearestToBall = nearest;
   si.indirectRestart = indirect;
+  si.ourBall = ourBall;
   r.selection = selectAction(si, r.checks);
   return r;
 }
@@ -130,6 +132,11 @@ TEST(ActionSelection, WithoutTheBallMarksAnUnmarkedOpponent) {
   ASSERT_TRUE(r.phase1.mark.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Mark);
   EXPECT_EQ(names(r.checks), (Names{"Intercept-", "Run-", "Mark+"}));
+  // While our team owns the ball nobody marks: the others get free for a pass.
+  const Selected ours = select(wm, false, false, false, true);
+  EXPECT_EQ(ours.selection.action, PlayAction::Position);
+  EXPECT_EQ(names(ours.checks), (Names{"Intercept-", "Run-", "Mark-", "Position+"}));
+  EXPECT_NE(ours.checks[2].reason.find("our ball"), std::string::npos) << ours.checks[2].reason;
 }
 
 TEST(Goalie, CatchesAMovingBallAndGuardsOtherwise) {

@@ -161,6 +161,42 @@ TEST(Tournament, AProfilesTeamsPlayWithItsBody) {
       << "20 s on the paper's keeper should differ with and without the teams' body";
 }
 
+// match, snapshot and contact-sheet build their match with embeddedMatchConfig: on a profile it
+// must be the tournament's match of the same seed (the teams play with the profile's body).
+TEST(Tournament, EveryCommandPlaysAProfilesSeedAsTheTournamentDoes) {
+  const std::string profile =
+      std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded-paper-keeper.json";
+  TournamentPlan plan;
+  plan.setup = {"scorpius", "baseline", 20.0};
+  plan.params = simParamsFor(profile).value();
+  plan.assetDir = SCORPIUS_ASSET_DIR;
+  plan.serverProfile = profile;
+  const auto record = playTournamentMatch(plan, 3);
+  ASSERT_TRUE(record) << record.error().message;
+
+  auto config = embeddedMatchConfig(
+      {.profile = profile, .seed = 3, .seconds = 20.0, .assetDir = SCORPIUS_ASSET_DIR});
+  ASSERT_TRUE(config) << config.error().message;
+  EXPECT_EQ(config->left.serverProfile, profile);
+  EXPECT_EQ(config->right.serverProfile, profile);
+  auto match = EmbeddedMatch::create(*config);
+  ASSERT_TRUE(match) << match.error().message;
+  while (!(*match)->finished()) ASSERT_TRUE((*match)->step());
+  const TeamStats a = (*match)->stats().team(Side::Left);
+  EXPECT_EQ(record->a.kicks, a.kicks);
+  EXPECT_EQ(record->a.shots, a.shots);
+  EXPECT_EQ(record->a.possessionCycles, a.possessionCycles);
+
+  EmbeddedMatchSpec missing;
+  missing.profile = "/nonexistent.json";
+  EXPECT_NE(embeddedMatchConfig(missing).error().message.find("--profile: "), std::string::npos);
+  EmbeddedMatchSpec unknownPart;
+  unknownPart.left = "scorpius:-nothing";
+  unknownPart.assetDir = SCORPIUS_ASSET_DIR;
+  EXPECT_NE(embeddedMatchConfig(unknownPart).error().message.find("--left: unknown part 'nothing'"),
+            std::string::npos);
+}
+
 TEST(Tournament, BadInputFailsWithOneLineAndNoFiles) {
   const auto dir = test::scratchDir("tournament-bad");
   CliRun r =
