@@ -16,6 +16,7 @@ enum class GeomKind : std::uint32_t { Ground = 0, Goal = 1, Net = 2, Ball = 3, A
 
 // Geom data encodes its kind and, for agents, the slot: no pointers to keep alive.
 void* encode(GeomKind kind, std::size_t slot = 0) {
+  // NOLINTNEXTLINE(performance-no-int-to-ptr): ODE's user data is a void*; never dereferenced
   return reinterpret_cast<void*>((static_cast<std::uintptr_t>(slot) << 3) |
                                  static_cast<std::uintptr_t>(kind));
 }
