@@ -124,17 +124,26 @@ TEST(Tournament, ASwappedMatchIsReportedPerTeam) {
   EXPECT_GT(right.strategyDecisions[1] + right.strategyDecisions[2], 0U);
 }
 
+std::string paperKeeperProfile() {
+  return std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded-paper-keeper.json";
+}
+
+// 20 s matches, scorpius against baseline, on the paper-keeper profile.
+TournamentPlan paperKeeperPlan() {
+  TournamentPlan plan;
+  plan.setup = {"scorpius", "baseline", 20.0};
+  plan.params = simParamsFor(paperKeeperProfile()).value();
+  plan.assetDir = SCORPIUS_ASSET_DIR;
+  plan.serverProfile = paperKeeperProfile();
+  return plan;
+}
+
 // A tournament on another server profile plays both teams with that server's body too (its
 // catch reach, and so the opponent keeper's reach the shooters assume), as `scorpius match
 // --profile` does; without it the same seed plays another match.
 TEST(Tournament, AProfilesTeamsPlayWithItsBody) {
-  const std::string profile =
-      std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded-paper-keeper.json";
-  TournamentPlan plan;
-  plan.setup = {"scorpius", "baseline", 20.0};
-  plan.params = simParamsFor(profile).value();
-  plan.assetDir = SCORPIUS_ASSET_DIR;
-  plan.serverProfile = profile;
+  const std::string profile = paperKeeperProfile();
+  const TournamentPlan plan = paperKeeperPlan();
   const auto record = playTournamentMatch(plan, 1);
   ASSERT_TRUE(record) << record.error().message;
 
@@ -164,13 +173,8 @@ TEST(Tournament, AProfilesTeamsPlayWithItsBody) {
 // match, snapshot and contact-sheet build their match with embeddedMatchConfig: on a profile it
 // must be the tournament's match of the same seed (the teams play with the profile's body).
 TEST(Tournament, EveryCommandPlaysAProfilesSeedAsTheTournamentDoes) {
-  const std::string profile =
-      std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded-paper-keeper.json";
-  TournamentPlan plan;
-  plan.setup = {"scorpius", "baseline", 20.0};
-  plan.params = simParamsFor(profile).value();
-  plan.assetDir = SCORPIUS_ASSET_DIR;
-  plan.serverProfile = profile;
+  const std::string profile = paperKeeperProfile();
+  const TournamentPlan plan = paperKeeperPlan();
   const auto record = playTournamentMatch(plan, 3);
   ASSERT_TRUE(record) << record.error().message;
 
