@@ -42,6 +42,7 @@ Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool in
 
 std::vector<std::string> names(const std::vector<CheckTrace>& checks) {
   std::vector<std::string> n;
+  n.reserve(checks.size());
   for (const auto& c : checks) n.push_back(c.name + (c.applies ? "+" : "-"));
   return n;
 }
