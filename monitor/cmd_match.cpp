@@ -16,7 +16,6 @@
 #include "monitor/run_report.h"
 #include "monitor/sim_setup.h"
 #include "monitor/stop_signals.h"
-#include "monitor/team_spec.h"
 #include "monitor/video_writer.h"
 #include "render/png_writer.h"
 

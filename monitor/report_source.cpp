@@ -3,9 +3,7 @@
 #include <limits>
 
 #include "monitor/file_source.h"
-#include "monitor/render_cli_options.h"
 #include "monitor/sim_setup.h"
-#include "monitor/team_spec.h"
 #include "protocol/trace_codec.h"
 
 namespace scorpius::cli {
