@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "monitor/tournament_summary.h"
@@ -33,13 +35,17 @@ std::string meanCi(const stats::MeanInterval& ci) {
   return fixed(ci.mean) + " " + ciText(ci);
 }
 
-constexpr const char* kMainProfile = "embedded";  // every table but the keeper study's
+constexpr const char* kMainProfile = "embedded";  // the tables without a profile in their name
+constexpr const char* kKeeperProfile = "embedded-paper-keeper";       // the keeper study
+constexpr const char* kGoalRateProfile = "embedded-paper-goal-rate";  // the paper's goal rate
+// The catch-margin sweep's profiles are named by their margin: embedded-margin-0.2.
+constexpr std::string_view kSweepPrefix = "embedded-margin-";
 
-// The run of a against b on the main profile.
+// The run of a against b on a profile.
 const TournamentResults* findRun(const std::vector<TournamentResults>& runs, const std::string& a,
-                                 const std::string& b) {
+                                 const std::string& b, const std::string& profile = kMainProfile) {
   for (const TournamentResults& r : runs) {
-    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == kMainProfile) return &r;
+    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == profile) return &r;
   }
   return nullptr;
 }
@@ -156,11 +162,12 @@ std::string ablationCells(const TournamentResults* run) {
          meanCi(s.goalDifference) + " | " + pValue(s.wilcoxon.pTwoSided) + " |";
 }
 
-std::string ablationBlock(const std::vector<TournamentResults>& runs) {
+std::string ablationBlock(const std::vector<TournamentResults>& runs,
+                          const std::string& profile = kMainProfile) {
   std::vector<std::string> variants;
   for (const TournamentResults& r : runs) {
     const std::string& a = r.setup.teamA;
-    if (r.setup.profile == kMainProfile && a.find(':') != std::string::npos &&
+    if (r.setup.profile == profile && a.find(':') != std::string::npos &&
         std::find(variants.begin(), variants.end(), a) == variants.end()) {
       variants.push_back(a);
     }
@@ -168,22 +175,22 @@ std::string ablationBlock(const std::vector<TournamentResults>& runs) {
   std::ostringstream out;
   out << "| Team A | vs baseline: GF | GA | difference [95% CI] | Wilcoxon p | vs full team: GF | "
          "GA | difference [95% CI] | Wilcoxon p |\n|---|---|---|---|---|---|---|---|---|\n";
-  out << "| scorpius (full) |" << ablationCells(findRun(runs, "scorpius", "baseline"))
+  out << "| scorpius (full) |" << ablationCells(findRun(runs, "scorpius", "baseline", profile))
       << " - | - | - | - |\n";
   for (const std::string& v : variants) {
-    out << "| " << v << " |" << ablationCells(findRun(runs, v, "baseline"))
-        << ablationCells(findRun(runs, v, "scorpius")) << "\n";
+    out << "| " << v << " |" << ablationCells(findRun(runs, v, "baseline", profile))
+        << ablationCells(findRun(runs, v, "scorpius", profile)) << "\n";
   }
   return out.str();
 }
 
-// Against the baseline on every other server profile that has runs (the full team and its
-// ablations), after the full team's main run: how much of the result the goalie decides.
+// Against the baseline on the keeper study's profile (the full team and its ablations), after
+// the full team's main run: how much of the result the goalie decides.
 std::string keeperBlock(const std::vector<TournamentResults>& runs) {
   std::vector<const TournamentResults*> rows;
   if (const TournamentResults* main = findRun(runs, "scorpius", "baseline")) rows.push_back(main);
   for (const TournamentResults& r : runs) {
-    if (r.setup.profile != kMainProfile && r.setup.teamB == "baseline") rows.push_back(&r);
+    if (r.setup.profile == kKeeperProfile && r.setup.teamB == "baseline") rows.push_back(&r);
   }
   std::ostringstream out;
   out << "| Team A | server profile | matches | GF | GA | difference [95% CI] | "
@@ -198,6 +205,55 @@ std::string keeperBlock(const std::vector<TournamentResults>& runs) {
         << fixed(s.b.meanShots, 1) << " |\n";
   }
   return out.str();
+}
+
+// The sweep's margin, from its profile's name; nullopt for any other profile.
+std::optional<double> sweepMargin(const std::string& profile) {
+  if (profile.rfind(kSweepPrefix, 0) != 0) return std::nullopt;
+  const std::string number = profile.substr(kSweepPrefix.size());
+  char* end = nullptr;
+  const double m = std::strtod(number.c_str(), &end);
+  if (number.empty() || end != number.c_str() + number.size()) return std::nullopt;
+  return m;
+}
+
+// The catch-margin sweep, by margin. The total goals a match has its own column: it alone
+// chose the goal-rate profile's margin (the paper's 3.2), not the difference.
+std::string sweepBlock(const std::vector<TournamentResults>& runs) {
+  std::vector<std::pair<double, const TournamentResults*>> rows;
+  for (const TournamentResults& r : runs) {
+    if (const auto m = sweepMargin(r.setup.profile);
+        m && r.setup.teamA == "scorpius" && r.setup.teamB == "baseline") {
+      rows.emplace_back(*m, &r);
+    }
+  }
+  std::sort(rows.begin(), rows.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::ostringstream out;
+  out << "| catch margin (m) | matches | goals per match (A + B) | GF | GA | "
+         "difference [95% CI] | won / drawn / lost | shots per match (A / B) |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+  if (rows.empty()) out << "| not run |  |  |  |  |  |  |  |\n";
+  for (const auto& [margin, r] : rows) {
+    const TournamentSummary s = summarize(*r);
+    out << "| " << fixed(margin, 3) << " | " << s.matches << " | "
+        << fixed(s.goalsFor.mean + s.goalsAgainst.mean) << " | " << fixed(s.goalsFor.mean) << " | "
+        << fixed(s.goalsAgainst.mean) << " | " << meanCi(s.goalDifference) << " | " << s.wins
+        << " / " << s.draws << " / " << s.losses << " | " << fixed(s.a.meanShots, 1) << " / "
+        << fixed(s.b.meanShots, 1) << " |\n";
+  }
+  return out.str();
+}
+
+// A block of the goal-rate profile's main run, or a line saying it was not run.
+std::string goalRateBlock(const std::vector<TournamentResults>& runs,
+                          const std::function<std::string(const TournamentResults&)>& block) {
+  const TournamentResults* run = findRun(runs, "scorpius", "baseline", kGoalRateProfile);
+  if (run == nullptr || run->matches.empty()) {
+    return std::string("Not run: no scorpius-vs-baseline run on profile ") + kGoalRateProfile +
+           ".\n";
+  }
+  return block(*run);
 }
 
 // Replaces the body of block `name`; the markers stay so the doc can be regenerated.
@@ -261,7 +317,11 @@ Result<std::string> fillResultsDoc(std::string_view doc,
       {"passes", [&] { return passesBlock(*main); }},
       {"strategy", [&] { return strategyBlock(*main); }},
       {"ablation", [&] { return ablationBlock(runs); }},
-      {"keeper", [&] { return keeperBlock(runs); }}};
+      {"keeper", [&] { return keeperBlock(runs); }},
+      {"sweep", [&] { return sweepBlock(runs); }},
+      {"goal-rate-table1", [&] { return goalRateBlock(runs, table1Block); }},
+      {"goal-rate-summary", [&] { return goalRateBlock(runs, summaryBlock); }},
+      {"goal-rate-ablation", [&] { return ablationBlock(runs, kGoalRateProfile); }}};
   for (const auto& [name, body] : blocks) {
     if (Status s = replaceBlock(out, name, body()); !s) return s.error();
   }

@@ -16,9 +16,13 @@ namespace scorpius::cli {
 // previous version B, as tournament records with goals only, so our statistics apply to it too.
 TournamentResults paperTable1();
 
-// Blocks: setup, table1, summary, passes, strategy, ablation. The main run is the one with
-// team A "scorpius" and team B "baseline"; the ablation rows are runs whose team A is a
-// variant ("scorpius:-part") against "baseline" or "scorpius". Errors name the missing block.
+// Blocks: setup, table1, summary, passes, strategy, ablation, keeper, sweep, goal-rate-table1,
+// goal-rate-summary, goal-rate-ablation. The main run is the one with team A "scorpius" and
+// team B "baseline" on the embedded profile; the ablation rows are runs whose team A is a
+// variant ("scorpius:-part") against "baseline" or "scorpius". The keeper rows are runs on
+// embedded-paper-keeper, the goal-rate blocks read embedded-paper-goal-rate, and the sweep
+// rows are scorpius-vs-baseline runs on profiles named embedded-margin-<catch margin>.
+// Errors name the missing block.
 Result<std::string> fillResultsDoc(std::string_view doc,
                                    const std::vector<TournamentResults>& runs);
 

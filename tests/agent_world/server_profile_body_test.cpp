@@ -79,6 +79,12 @@ TEST(ServerProfileBody, TheOpponentKeepersReachFollowsTheServersCatch) {
   // Nothing else of the profile differs from the embedded one.
   EXPECT_EQ(paper.body.kickReach_m, embedded.body.kickReach_m);
   EXPECT_EQ(paper.body.maxSpeed_mps, embedded.body.maxSpeed_mps);
+  // The paper's goal rate: the sweep's 0.2 m margin, 0.462 m of reach (22 % of the goal).
+  const AgentParams rate = on("embedded-paper-goal-rate.json");
+  EXPECT_NEAR(rate.body.catchReach_m, 0.462, 1e-9);
+  EXPECT_NEAR(rate.players.goalieReach_m, base.players.goalieReach_m - (1.062 - 0.462), 1e-9);
+  EXPECT_EQ(rate.body.kickReach_m, embedded.body.kickReach_m);
+  EXPECT_EQ(rate.body.maxSpeed_mps, embedded.body.maxSpeed_mps);
 }
 
 TEST(ServerProfileBody, BadProfilesAreRefusedNamingFileAndKey) {

@@ -266,7 +266,8 @@ TournamentResults asRun(TournamentResults r, const std::string& a, const std::st
 
 TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
   std::string doc = "# Results\n";
-  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper"}) {
+  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper",
+                        "sweep", "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation"}) {
     doc += std::string("<!-- results:") + b + " -->\nold\n<!-- /results:" + b + " -->\n";
   }
   const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
@@ -303,12 +304,67 @@ TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
   for (const char* b : {"table1", "summary", "ablation"}) {
     EXPECT_EQ(block(b).find("7.60"), std::string::npos) << b << " read the keeper study's run";
   }
+  // Without goal-rate or sweep runs those blocks say so.
+  EXPECT_NE(block("goal-rate-table1")
+                .find("Not run: no scorpius-vs-baseline run on profile "
+                      "embedded-paper-goal-rate."),
+            std::string::npos);
+  EXPECT_NE(block("sweep").find("| not run |"), std::string::npos);
   // Filling again gives the same doc: the markers stay.
   EXPECT_EQ(fillResultsDoc(*filled, {keeper, keeperVariant, main, variant}).value(), *filled);
   const auto missing = fillResultsDoc("# no blocks\n", {main});
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("<!-- results:setup -->"), std::string::npos);
   EXPECT_FALSE(fillResultsDoc(doc, {variant}));  // no scorpius-vs-baseline run
+}
+
+TEST(TournamentReport, TheGoalRateBlocksAndTheSweepReadTheirOwnProfiles) {
+  std::string doc;
+  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper",
+                        "sweep", "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation"}) {
+    doc += std::string("<!-- results:") + b + " -->\n<!-- /results:" + b + " -->\n";
+  }
+  const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
+  TournamentResults rate = main;
+  rate.setup.profile = "embedded-paper-goal-rate";
+  for (MatchRecord& m : rate.matches) m.b.goals += 1;  // 2.6 : 1.6
+  TournamentResults rateVariant = asRun(rate, "scorpius:-say", "scorpius");
+  // Sweep rows come sorted by margin whatever the order of the runs; other teams are skipped.
+  std::vector<TournamentResults> runs = {main, rate, rateVariant};
+  for (const auto& [margin, extra] : {std::pair{"0.8", 0}, {"0.062", 3}, {"0.2", 1}}) {
+    TournamentResults r = main;
+    r.setup.profile = std::string("embedded-margin-") + margin;
+    for (MatchRecord& m : r.matches) m.a.goals += extra;
+    runs.push_back(r);
+  }
+  runs.push_back(asRun(runs.back(), "baseline", "baseline"));
+  const auto filled = fillResultsDoc(doc, runs);
+  ASSERT_TRUE(filled) << filled.error().message;
+  const auto block = [&](const std::string& name) {
+    const auto from = filled->find("<!-- results:" + name + " -->");
+    return filled->substr(from, filled->find("<!-- /results:" + name + " -->") - from);
+  };
+  // The goal-rate Table 1 and summary are the goal-rate run's, not the main run's.
+  EXPECT_NE(block("goal-rate-table1").find("| 1 | 2 | 0 | 1 (left) | 2 | 1 |"), std::string::npos)
+      << block("goal-rate-table1");
+  EXPECT_NE(block("goal-rate-summary").find("| goals against | 0.60 [-0.08, 1.28] | 1.60 ["),
+            std::string::npos)
+      << block("goal-rate-summary");
+  EXPECT_NE(block("goal-rate-ablation").find("| scorpius:-say | not run |  |  |  | 2.60 | 1.60 |"),
+            std::string::npos)
+      << block("goal-rate-ablation");
+  EXPECT_EQ(block("table1").find("| 1 (left) | 2 | 1 |"), std::string::npos) << "read another run";
+  // Sweep: total goals per match first, margins ascending, one row per scorpius run.
+  const std::string sweep = block("sweep");
+  const auto low = sweep.find("| 0.062 | 5 | 6.20 | 5.60 | 0.60 |");
+  const auto mid = sweep.find("| 0.200 | 5 | 4.20 | 3.60 | 0.60 |");
+  const auto high = sweep.find("| 0.800 | 5 | 3.20 | 2.60 | 0.60 |");
+  ASSERT_NE(low, std::string::npos) << sweep;
+  ASSERT_NE(mid, std::string::npos) << sweep;
+  ASSERT_NE(high, std::string::npos) << sweep;
+  EXPECT_LT(low, mid);
+  EXPECT_LT(mid, high);
+  EXPECT_EQ(sweep.find("| 0.200 |", mid + 1), std::string::npos) << "the baseline pair counted";
 }
 
 TEST(TournamentReport, TheGoalFrameReplaysTeamAsFirstGoalOnItsSide) {
