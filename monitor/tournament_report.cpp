@@ -207,16 +207,6 @@ std::string keeperBlock(const std::vector<TournamentResults>& runs) {
   return out.str();
 }
 
-// The sweep's margin, from its profile's name; nullopt for any other profile.
-std::optional<double> sweepMargin(const std::string& profile) {
-  if (profile.rfind(kSweepPrefix, 0) != 0) return std::nullopt;
-  const std::string number = profile.substr(kSweepPrefix.size());
-  char* end = nullptr;
-  const double m = std::strtod(number.c_str(), &end);
-  if (number.empty() || end != number.c_str() + number.size()) return std::nullopt;
-  return m;
-}
-
 // The catch-margin sweep, by margin. The total goals a match has its own column: it alone
 // chose the goal-rate profile's margin (the paper's 3.2), not the difference.
 std::string sweepBlock(const std::vector<TournamentResults>& runs) {
@@ -285,6 +275,15 @@ TournamentResults paperTable1() {
     r.matches.push_back(m);
   }
   return r;
+}
+
+std::optional<double> sweepMargin(const std::string& profile) {
+  if (profile.rfind(kSweepPrefix, 0) != 0) return std::nullopt;
+  const std::string number = profile.substr(kSweepPrefix.size());
+  char* end = nullptr;
+  const double m = std::strtod(number.c_str(), &end);
+  if (number.empty() || end != number.c_str() + number.size()) return std::nullopt;
+  return m;
 }
 
 Result<std::string> goalMatchArgs(const TournamentResults& main) {

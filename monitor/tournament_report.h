@@ -3,6 +3,7 @@
 // <!-- results:NAME --> and <!-- /results:NAME --> and is rewritten from the runs' records, so
 // every number in the doc comes from matches.json files (scripts/results).
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,10 @@ TournamentResults paperTable1();
 // Errors name the missing block.
 Result<std::string> fillResultsDoc(std::string_view doc,
                                    const std::vector<TournamentResults>& runs);
+
+// The catch margin of a sweep profile, from its name ("embedded-margin-0.2" -> 0.2); nullopt
+// for any other profile.
+std::optional<double> sweepMargin(const std::string& profile);
 
 // `scorpius snapshot` options for the frame of the main run's first goal by team A (any goal
 // if A scored none), on the sides of that match: "--seed S --left X --right Y --at T".

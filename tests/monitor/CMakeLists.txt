@@ -13,8 +13,9 @@ add_dependencies(report_tests scorpius)
 scorpius_test(tournament_tests
   SOURCES test_helpers.cpp statistics_test.cpp tournament_test.cpp
   DEPS monitor)
-target_compile_definitions(tournament_tests PRIVATE SCORPIUS_EXE="$<TARGET_FILE:scorpius>")
-add_dependencies(tournament_tests scorpius)
+target_compile_definitions(tournament_tests PRIVATE SCORPIUS_EXE="$<TARGET_FILE:scorpius>"
+  RESULTS_FIGURES_EXE="$<TARGET_FILE:results_figures>")
+add_dependencies(tournament_tests scorpius results_figures)
 # Our team over the network (TCP agent ports, team, match --connect) and RoboViz output.
 scorpius_test(monitor_net_tests
   SOURCES test_helpers.cpp team_tcp_test.cpp roboviz_emitter_test.cpp
@@ -28,7 +29,8 @@ scorpius_test(monitor_reliability_tests
   DEPS monitor)
 target_compile_definitions(monitor_reliability_tests PRIVATE SCORPIUS_EXE="$<TARGET_FILE:scorpius>")
 add_dependencies(monitor_reliability_tests scorpius)
-# results_figures RUN_DIR OUT_DIR: the bar charts of docs/results.md (run by scripts/results).
+# results_figures RUN_DIR OUT_DIR [SWEEP_RUN_DIR...]: the charts of docs/results.md (run by
+# scripts/results).
 add_executable(results_figures results_figures.cpp
   ${PROJECT_SOURCE_DIR}/tests/agent/plot/chart.cpp ${PROJECT_SOURCE_DIR}/tests/agent/plot/png_canvas.cpp)
 target_include_directories(results_figures PRIVATE ${PROJECT_SOURCE_DIR}/tests/agent/plot)

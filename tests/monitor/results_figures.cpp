@@ -1,7 +1,10 @@
-// results_figures RUN_DIR OUT_DIR: the bar charts of docs/results.md from a tournament run's
-// matches.json (scorpius against baseline), drawn with the plotter of the fuzzy figures:
+// results_figures RUN_DIR OUT_DIR [SWEEP_RUN_DIR...]: the charts of docs/results.md from
+// tournament runs' matches.json (scorpius against baseline), drawn with the plotter of the
+// fuzzy figures:
 //   results_strategy_sections.png  team A's strategy share in each ball section (stacked bars)
 //   results_pass_types.png         passes kicked and completed per type and team, with rates
+//   results_catch_margin_sweep.png the goal difference with its 95% interval and the goals a
+//                                  match at each catch margin of the sweep (when given)
 
 #include <algorithm>
 #include <array>
@@ -10,8 +13,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "chart.h"
+#include "monitor/tournament_report.h"
 #include "monitor/tournament_summary.h"
 #include "png_canvas.h"
 
@@ -129,24 +135,96 @@ Status passFigure(const TournamentResults& run, const std::string& path) {
   return canvas.writePng(path);
 }
 
-int run(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: results_figures RUN_DIR OUT_DIR\n");
-    return 2;
+// One run per catch margin: its goal difference with the 95% interval, labelled with its goals
+// a match (what chose the goal-rate profile), beside the paper's +2.0 and its 3.2 goals.
+Status sweepFigure(std::vector<std::pair<double, TournamentResults>> runs,
+                   const std::string& path) {
+  std::sort(runs.begin(), runs.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  ChartFrame f;
+  f.width_px = 760;
+  f.xmin = 0;
+  f.xmax = std::max(0.8, runs.back().first);
+  f.xtick = 0.1;
+  f.ymin = -1.5;
+  f.ymax = 2.5;
+  f.ytick = 0.5;
+  f.title = "Goal difference by the goalie's catch margin: scorpius - baseline, " +
+            std::to_string(runs.front().second.matches.size()) + " matches a margin";
+  f.xlabel = "catch margin (m); catch reach = 0.262 m + margin; label: goals a match (A + B)";
+  f.ylabel = "goal difference a match, 95% interval";
+  PngCanvas canvas(f.left_px + f.width_px + 250, f.top_px + f.height_px + 60, kWhite, kFont);
+  Chart chart(canvas, f);
+  chart.axes();
+  const Rgb ours = agent::plot::seriesColour(0), paper = agent::plot::seriesColour(1);
+  chart.curve([](double) { return 0.0; }, kInk, 1, 2);
+  chart.curve([](double) { return 2.0; }, paper, 2, 2);
+  chart.verticalMarker(0.2, agent::plot::seriesColour(2));
+  constexpr int kLabelPx = 12;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& [margin, run] = runs[i];
+    const TournamentSummary s = summarize(run);
+    const double low = std::max(f.ymin, s.goalDifference.low());
+    const double high = std::min(f.ymax, s.goalDifference.high());
+    canvas.line(chart.px(margin), chart.py(low), chart.px(margin), chart.py(high), ours, 2);
+    chart.dot(margin, s.goalDifference.mean, ours, 5);
+    char label[16];
+    std::snprintf(label, sizeof label, "%.1f", s.goalsFor.mean + s.goalsAgainst.mean);
+    // Above the interval and below it in turn: the small margins' points stand close together.
+    const int x = static_cast<int>(chart.px(margin)) - canvas.textWidth(label, kLabelPx) / 2;
+    const int y = i % 2 == 0 ? static_cast<int>(chart.py(high)) - 6
+                             : static_cast<int>(chart.py(low)) + kLabelPx + 4;
+    canvas.text(x, y, label, kLabelPx, kInk);
   }
-  const std::string file = std::string(argv[1]) + "/matches.json";
+  chart.legend({{"mean and 95% interval", ours},
+                {"the paper: +2.0 (3.2 goals)", paper},
+                {"goal-rate profile: 0.2 m", agent::plot::seriesColour(2)}});
+  return canvas.writePng(path);
+}
+
+Result<TournamentResults> readRun(const std::string& dir) {
+  const std::string file = dir + "/matches.json";
   std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{file + ": cannot open"};
   std::ostringstream text;
   text << in.rdbuf();
   auto results = parseResultsJson(text.str(), file);
-  if (!results || results->matches.empty()) {
-    std::fprintf(stderr, "results_figures: %s\n",
-                 results ? (file + ": no matches").c_str() : results.error().message.c_str());
+  if (!results) return results.error();
+  if (results->matches.empty()) return Error{file + ": no matches"};
+  return results;
+}
+
+int run(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: results_figures RUN_DIR OUT_DIR [SWEEP_RUN_DIR...]\n");
+    return 2;
+  }
+  auto results = readRun(argv[1]);
+  if (!results) {
+    std::fprintf(stderr, "results_figures: %s\n", results.error().message.c_str());
     return 1;
   }
+  std::vector<std::pair<double, TournamentResults>> sweep;
+  for (int i = 3; i < argc; ++i) {
+    auto r = readRun(argv[i]);
+    const auto margin = r ? sweepMargin(r->setup.profile) : std::nullopt;
+    if (!r || !margin) {
+      std::fprintf(stderr, "results_figures: %s\n",
+                   r ? (std::string(argv[i]) + ": profile '" + r->setup.profile +
+                        "' is not a sweep profile (embedded-margin-M)")
+                           .c_str()
+                     : r.error().message.c_str());
+      return 1;
+    }
+    sweep.emplace_back(*margin, std::move(*r));
+  }
   const std::string out = argv[2];
-  for (const Status& s : {strategyFigure(*results, out + "/results_strategy_sections.png"),
-                          passFigure(*results, out + "/results_pass_types.png")}) {
+  std::vector<Status> written = {strategyFigure(*results, out + "/results_strategy_sections.png"),
+                                 passFigure(*results, out + "/results_pass_types.png")};
+  if (!sweep.empty()) {
+    written.push_back(sweepFigure(std::move(sweep), out + "/results_catch_margin_sweep.png"));
+  }
+  for (const Status& s : written) {
     if (!s) {
       std::fprintf(stderr, "results_figures: %s\n", s.error().message.c_str());
       return 1;

@@ -14,6 +14,7 @@
 #include "monitor/tournament_play.h"
 #include "monitor/tournament_report.h"
 #include "monitor/tournament_summary.h"
+#include "render/png_writer.h"
 #include "test_helpers.h"
 
 namespace scorpius::cli {
@@ -365,6 +366,59 @@ TEST(TournamentReport, TheGoalRateBlocksAndTheSweepReadTheirOwnProfiles) {
   EXPECT_LT(low, mid);
   EXPECT_LT(mid, high);
   EXPECT_EQ(sweep.find("| 0.200 |", mid + 1), std::string::npos) << "the baseline pair counted";
+}
+
+TEST(TournamentReport, SweepMarginsComeFromTheProfileName) {
+  EXPECT_EQ(sweepMargin("embedded-margin-0.2"), 0.2);
+  EXPECT_EQ(sweepMargin("embedded-margin-0.062"), 0.062);
+  EXPECT_EQ(sweepMargin("embedded-margin-"), std::nullopt);
+  EXPECT_EQ(sweepMargin("embedded-margin-0.2x"), std::nullopt);
+  EXPECT_EQ(sweepMargin("embedded-paper-goal-rate"), std::nullopt);
+  EXPECT_EQ(sweepMargin("embedded"), std::nullopt);
+}
+
+// The embedded profile with another catch margin, named as scripts/results names the sweep's.
+std::filesystem::path writeSweepProfile(const std::filesystem::path& dir, const std::string& m) {
+  std::string json = readFile(std::string(SCORPIUS_ASSET_DIR) + "/profiles/embedded.json");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = json.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) json.replace(at, from.size(), to);
+  };
+  replace("\"name\": \"embedded\"", "\"name\": \"embedded-margin-" + m + "\"");
+  replace("\"catch\": {\n    \"margin_m\": 0.8", "\"catch\": {\n    \"margin_m\": " + m);
+  const auto path = dir / ("margin-" + m + ".json");
+  std::ofstream(path) << json;
+  return path;
+}
+
+// The sweep figure from real runs: written whole, and a run of another profile is refused by
+// name before any figure is written.
+TEST(TournamentReport, TheSweepFigureIsDrawnFromSweepRunsAndRefusesOthers) {
+  const auto dir = scorpius::test::scratchDir("sweep_figure");
+  const auto profile = writeSweepProfile(dir, "0.3");
+  const auto play =
+      runScorpius("tournament --seeds 1..2 --seconds " + std::string(kSeconds) +
+                  " --jobs 2 --profile " + profile.string() + " --out " + (dir / "sweep").string());
+  ASSERT_EQ(play.exitCode, 0) << play.output;
+  const auto main = tournament("1..2", "2", dir / "main");
+  ASSERT_EQ(main.exitCode, 0) << main.output;
+  const std::string exe = RESULTS_FIGURES_EXE;
+  const auto figures = [&](const std::string& out, const std::string& sweepRun) {
+    std::filesystem::create_directories(dir / out);
+    return scorpius::test::runShell(exe + " " + (dir / "main").string() + " " +
+                                    (dir / out).string() + " " + sweepRun + " 2>&1");
+  };
+  const auto drawn = figures("ok", (dir / "sweep").string());
+  ASSERT_EQ(drawn.exitCode, 0) << drawn.output;
+  const auto png = render::decodePng(dir / "ok" / "results_catch_margin_sweep.png");
+  ASSERT_TRUE(png) << png.error().message;
+  EXPECT_GT(png->width, 800);
+  const auto refused = figures("refused", (dir / "main").string());
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.output.find("profile 'embedded' is not a sweep profile"), std::string::npos)
+      << refused.output;
+  EXPECT_TRUE(scorpius::test::pngFiles(dir / "refused").empty());
 }
 
 TEST(TournamentReport, TheGoalFrameReplaysTeamAsFirstGoalOnItsSide) {
