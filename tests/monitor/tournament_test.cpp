@@ -387,7 +387,7 @@ std::filesystem::path writeSweepProfile(const std::filesystem::path& dir, const 
   };
   replace("\"name\": \"embedded\"", "\"name\": \"embedded-margin-" + m + "\"");
   replace("\"catch\": {\n    \"margin_m\": 0.8", "\"catch\": {\n    \"margin_m\": " + m);
-  const auto path = dir / ("margin-" + m + ".json");
+  auto path = dir / ("margin-" + m + ".json");
   std::ofstream(path) << json;
   return path;
 }
