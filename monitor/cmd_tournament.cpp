@@ -129,20 +129,10 @@ int runTournament(const TournamentArgs& args) {
   return 0;
 }
 
-Result<TournamentResults> readResults(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseResultsJson(text.str(), path);
-}
-
 int runMerge(const std::vector<std::string>& files, const std::string& out) {
   std::vector<TournamentResults> parts;
   for (const std::string& f : files) {
-    const auto path = std::filesystem::is_directory(f) ? std::filesystem::path(f) / "matches.json"
-                                                       : std::filesystem::path(f);
-    auto part = readResults(path.string());
+    auto part = readResultsFile(f);
     if (!part) {
       std::cerr << "scorpius tournament-merge: " << part.error().message << "\n";
       return 1;
@@ -163,7 +153,7 @@ int runMerge(const std::vector<std::string>& files, const std::string& out) {
 }
 
 int printGoalMatch(const std::string& dir) {
-  auto run = readResults((std::filesystem::path(dir) / "matches.json").string());
+  auto run = readResultsFile(std::filesystem::path(dir) / "matches.json");
   auto args = run ? goalMatchArgs(*run) : Result<std::string>(run.error());
   if (!args) {
     std::cerr << "scorpius tournament-report: " << args.error().message << "\n";
@@ -177,7 +167,7 @@ int runReport(const std::vector<std::string>& dirs, const std::string& docPath, 
   if (goalMatch) return printGoalMatch(dirs.front());
   std::vector<TournamentResults> runs;
   for (const std::string& d : dirs) {
-    auto run = readResults((std::filesystem::path(d) / "matches.json").string());
+    auto run = readResultsFile(std::filesystem::path(d) / "matches.json");
     if (!run) {
       std::cerr << "scorpius tournament-report: " << run.error().message << "\n";
       return 1;

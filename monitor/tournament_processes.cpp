@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -46,14 +45,6 @@ Result<pid_t> spawnSeed(const ChildRun& run, const TournamentSetup& setup, std::
   return pid;
 }
 
-Result<TournamentResults> readPart(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{file.string() + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseResultsJson(text.str(), file.string());
-}
-
 }  // namespace
 
 Result<TournamentResults> playInChildProcesses(const ChildRun& run, const TournamentSetup& setup,
@@ -91,7 +82,7 @@ Result<TournamentResults> playInChildProcesses(const ChildRun& run, const Tourna
   if (!failure.empty()) return Error{failure};
   std::vector<TournamentResults> parts;
   for (std::uint64_t seed : seeds) {
-    auto part = readPart(dirOf(seed) / "matches.json");
+    auto part = readResultsFile(dirOf(seed) / "matches.json");
     if (!part) return part.error();
     parts.push_back(std::move(part).value());
   }

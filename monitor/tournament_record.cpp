@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -195,6 +196,16 @@ Result<TournamentResults> mergeResults(const std::vector<TournamentResults>& par
     }
   }
   return merged;
+}
+
+Result<TournamentResults> readResultsFile(const std::filesystem::path& fileOrRunDir) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(fileOrRunDir) ? fileOrRunDir / "matches.json" : fileOrRunDir;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{file.string() + ": cannot open"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseResultsJson(text.str(), file.string());
 }
 
 }  // namespace scorpius::cli

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,8 @@ Result<std::vector<std::uint64_t>> parseSeedList(std::string_view text);
 std::string resultsJson(const TournamentResults& results);
 // `where` names the input in errors ("run1/matches.json: match 3: missing key 'seed'").
 Result<TournamentResults> parseResultsJson(std::string_view text, const std::string& where);
+// A matches.json file, or a run folder holding one; errors name the file.
+Result<TournamentResults> readResultsFile(const std::filesystem::path& fileOrRunDir);
 // One row per match: seeds, sides, score, shots, passes by type, possession, strategy shares.
 std::string resultsCsv(const TournamentResults& results);
 

@@ -10,8 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -183,14 +181,8 @@ Status sweepFigure(std::vector<std::pair<double, TournamentResults>> runs,
 }
 
 Result<TournamentResults> readRun(const std::string& dir) {
-  const std::string file = dir + "/matches.json";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{file + ": cannot open"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto results = parseResultsJson(text.str(), file);
-  if (!results) return results.error();
-  if (results->matches.empty()) return Error{file + ": no matches"};
+  auto results = readResultsFile(dir);
+  if (results && results->matches.empty()) return Error{dir + "/matches.json: no matches"};
   return results;
 }
 
