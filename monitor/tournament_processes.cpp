@@ -29,6 +29,7 @@ Result<pid_t> spawnSeed(const ChildRun& run, const TournamentSetup& setup, std::
                                    "--out",  dir.string()};
   args.insert(args.end(), run.extraArgs.begin(), run.extraArgs.end());
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const std::string log = dir.string() + ".log";
