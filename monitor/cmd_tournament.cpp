@@ -240,7 +240,9 @@ void addTournamentReportCommand(CLI::App& app, ExitCode& exit) {
   auto goalMatch = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "tournament-report", "Rewrite the generated tables of a results doc from tournament runs");
-  cmd->add_option("runs", *dirs, "tournament --out folders (the main run and any ablations)")
+  cmd->add_option("runs", *dirs,
+                  "tournament --out folders: the main run, ablations, keeper, sweep "
+                  "(embedded-margin-M) and goal-rate runs; each block reads its own profile")
       ->required();
   auto* docOption =
       cmd->add_option("--doc", *doc, "Markdown file with <!-- results:NAME --> blocks");
