@@ -265,12 +265,18 @@ TournamentResults asRun(TournamentResults r, const std::string& a, const std::st
   return r;
 }
 
-TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
+// Every block fillResultsDoc writes, each holding `body`.
+std::string docWithEveryBlock(const std::string& body) {
   std::string doc = "# Results\n";
   for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper",
                         "sweep", "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation"}) {
-    doc += std::string("<!-- results:") + b + " -->\nold\n<!-- /results:" + b + " -->\n";
+    doc += std::string("<!-- results:") + b + " -->\n" + body + "<!-- /results:" + b + " -->\n";
   }
+  return doc;
+}
+
+TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
+  const std::string doc = docWithEveryBlock("old\n");
   const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
   const TournamentResults variant = asRun(paperTable1(), "scorpius:-strategy", "baseline");
   // The same teams on another profile: only the keeper table reads it.
@@ -320,11 +326,7 @@ TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
 }
 
 TEST(TournamentReport, TheGoalRateBlocksAndTheSweepReadTheirOwnProfiles) {
-  std::string doc;
-  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper",
-                        "sweep", "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation"}) {
-    doc += std::string("<!-- results:") + b + " -->\n<!-- /results:" + b + " -->\n";
-  }
+  const std::string doc = docWithEveryBlock("");
   const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
   TournamentResults rate = main;
   rate.setup.profile = "embedded-paper-goal-rate";
