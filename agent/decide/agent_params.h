@@ -141,8 +141,9 @@ struct AttackParams {
   double runFromX_m = 4.0;     // ball beyond this (own-side frame): attackers take their spots
   double spotDepth_m = 2.5;    // the spot's distance from their goal line
   double spotOffsetY_m = 1.5;  // and from the goal's centre line
-  // GoodToGoal, nothing better: shoot from this near their goal (0: off; it cost on 20 matches)
-  double shootAnyway_m = 0.0;
+  // GoodToGoal, no shot with dt > 0 and no pass, a keeper who leaves the mouth open: shoot at
+  // his slowest target from this near their goal rather than dribble or clear (0: off)
+  double shootAnyway_m = 12.0;
 };
 
 struct AgentParams {

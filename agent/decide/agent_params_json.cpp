@@ -156,7 +156,8 @@ void addPlay(std::vector<Entry>& t, AgentParams& a) {
   t.push_back({"attack", "spotDepth_m", &k.spotDepth_m, "finishing spot: from their goal line"});
   t.push_back({"attack", "spotOffsetY_m", &k.spotOffsetY_m, "and from the goal's centre line"});
   t.push_back({"attack", "shootAnyway_m", &k.shootAnyway_m,
-               "GoodToGoal with nothing better: shoot from this near their goal (0: off)"});
+               "GoodToGoal, no shot or pass, their keeper leaves the mouth open: shoot at his "
+               "slowest target from this near their goal, before a dribble (0: off)"});
 }
 
 std::vector<Entry> table(AgentParams& a) {

@@ -68,6 +68,9 @@ Verdict checkDribble(const SelectionInputs& in) {
 Verdict checkShootAnyway(const SelectionInputs& in) {
   if (!in.attackEnabled) return {false, "attacking shots switched off"};
   if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};
+  // A keeper whose reach spans the mouth catches these, and the lost ball starts their counter
+  // (docs/team.md, session 4); one who leaves it open is beaten by some (session 14).
+  if (in.keeperCoversGoal) return {false, "their keeper covers the mouth: clear instead"};
   const ShootTrace& s = in.phase1.shoot;
   if (in.blockedShotTarget < 0 || in.blockedShotTarget >= static_cast<int>(s.targets.size())) {
     return {false, "not GoodToGoal near their goal, or no target in reach"};
@@ -94,7 +97,7 @@ Verdict checkRun(const SelectionInputs& in) {
 
 Verdict checkMark(const SelectionInputs& in) {
   if (!in.markingEnabled) return {false, "marking switched off"};
-  if (in.ourBall) return {false, "our ball: get free for a pass, not mark"};
+  if (!in.theirBall) return {false, "ball not theirs (ours or loose): hold the position"};
   const MarkTrace& m = in.phase1.mark;
   if (m.ok) return {true, "marking #" + std::to_string(m.opponent.unum)};
   return {false, std::string(refusalName(m.refusal))};

@@ -2,11 +2,12 @@
 // Phase 2 action selection (paper §IV, Fig. 10) as two ordered lists of named, pure checks
 // (style-by-example.md §7.4). With the ball: Shoot if a goal target has dt > 0, else Pass
 // (PassToShooter first for the full team: a receiver who will have a shot, attack_play.h;
-// then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else Dribble if the
-// dribble DM found the cone safe, else ShootAnyway (full team, near their goal), else Clear.
+// then the phase-1 pass DM, whose candidates carry the fuzzy pass type), else ShootAnyway
+// (full team, near their goal, a keeper who leaves the mouth open), else Dribble if the
+// dribble DM found the cone safe, else Clear.
 // Without the ball: Intercept if we are our team's nearest player to the ball (§IV.A), else Run
 // (the full team's attackers to their finishing spots, attack_play.h), else Mark (only while
-// our team does not own the ball, paper IV.B: with it, the others get free for a pass), else go
+// the other team owns the ball, paper IV.B: ours or loose, the others stay free), else go
 // to the strategic Position. selectAction runs the list in order, records every check it tried and
 // stops at the first that applies.
 
@@ -51,7 +52,7 @@ struct SelectionInputs {
   bool hasRunSpot = false;       // an attacker's finishing spot applies (attack_play.h)
   int blockedShotTarget = -1;    // GoodToGoal: the keeper's slowest target (ShootAnyway)
   bool keeperCoversGoal = true;  // their keeper's reach spans the mouth (attack_play.h)
-  bool ourBall = false;          // ball ownership (paper IV.B) is ours: nobody marks
+  bool theirBall = true;         // ball ownership (paper IV.B) is theirs: only then we mark
 };
 
 struct Verdict {
@@ -81,8 +82,8 @@ inline constexpr std::array<Check, 6> kWithBall{{
     {"Shoot", PlayAction::Shoot, &checkShoot},
     {"PassToShooter", PlayAction::Pass, &checkPassToShooter},
     {"Pass", PlayAction::Pass, &checkPass},
-    {"Dribble", PlayAction::Dribble, &checkDribble},
     {"ShootAnyway", PlayAction::Shoot, &checkShootAnyway},
+    {"Dribble", PlayAction::Dribble, &checkDribble},
     {"Clear", PlayAction::Clear, &checkClear},
 }};
 inline constexpr std::array<Check, 4> kWithoutBall{{

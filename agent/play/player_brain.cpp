@@ -257,8 +257,10 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
       }
     }
   }
-  const bool ourBall = s.ownership == static_cast<int>(BallOwnership::Ours);
-  if (!hasBall && switches_.marking && !nearest && !ourBall) {
+  // Mark only while they own the ball: a loose ball is as often ours to win, and a marker
+  // has left the strategic position the next pass or clearance needs (docs/team.md, lab A).
+  const bool theirBall = s.ownership == static_cast<int>(BallOwnership::Theirs);
+  if (!hasBall && switches_.marking && !nearest && theirBall) {
     r.mark = findOpponentToMark(wm, inputs.markArea, inputs.markMode, p);
   }
   const SelectionInputs in{wm,
@@ -274,7 +276,7 @@ void PlayerBrain::playField(const WorldModel& wm, const Situation& s, bool mayPl
                            s.runSpot.has_value(),
                            blockedShot,
                            keeperCoversGoal(wm.field, p.players.goalieReach_m),
-                           ourBall};
+                           theirBall};
   // The checks go straight into the trace (nothing else writes trace.checks on this path).
   const std::size_t firstCheck = trace.checks.size();
   Selection sel = selectAction(in, trace.checks);

@@ -25,7 +25,7 @@ struct Selected {
 // The baseline's lists (attackEnabled false): the full team's attacking checks say
 // "switched off" and never apply; attack_play_test.cpp covers them switched on.
 Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool indirect = false,
-                bool ourBall = false) {
+                bool theirBall = true) {
   const AgentParams p = shippedParams();
   Phase1Inputs in;
   in.markArea = {{-15, -10}, {15, 10}};
@@ -35,7 +35,7 @@ Selected select(const WorldModel& wm, bool hasBall, bool nearest = true, bool in
   si.hasBall = hasBall;
   si.nearestToBall = nearest;
   si.indirectRestart = indirect;
-  si.ourBall = ourBall;
+  si.theirBall = theirBall;
   r.selection = selectAction(si, r.checks);
   return r;
 }
@@ -74,7 +74,7 @@ TEST(ActionSelection, AnIndirectRestartIsPassedNeverShotOrDribbled) {
   ASSERT_TRUE(alone.phase1.dribble.ok);
   EXPECT_EQ(alone.selection.action, PlayAction::Clear);
   EXPECT_EQ(names(alone.checks),
-            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway-", "Dribble-", "Clear+"}));
 }
 
 TEST(ActionSelection, BlockedShotFallsToAFreePass) {
@@ -98,7 +98,8 @@ TEST(ActionSelection, NoShotNoPassDribblesIntoFreeSpace) {
   ASSERT_FALSE(r.phase1.shoot.ok);
   ASSERT_TRUE(r.phase1.dribble.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Dribble);
-  EXPECT_EQ(names(r.checks), (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble+"}));
+  EXPECT_EQ(names(r.checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway-", "Dribble+"}));
 }
 
 TEST(ActionSelection, HemmedInClears) {
@@ -112,7 +113,7 @@ TEST(ActionSelection, HemmedInClears) {
   EXPECT_EQ(r.phase1.dribble.refusal, Refusal::OpponentInCone);
   EXPECT_EQ(r.selection.action, PlayAction::Clear);
   EXPECT_EQ(names(r.checks),
-            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway-", "Clear+"}));
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway-", "Dribble-", "Clear+"}));
 }
 
 TEST(ActionSelection, WithoutTheBallNearestIntercepts) {
@@ -133,11 +134,12 @@ TEST(ActionSelection, WithoutTheBallMarksAnUnmarkedOpponent) {
   ASSERT_TRUE(r.phase1.mark.ok);
   EXPECT_EQ(r.selection.action, PlayAction::Mark);
   EXPECT_EQ(names(r.checks), (Names{"Intercept-", "Run-", "Mark+"}));
-  // While our team owns the ball nobody marks: the others get free for a pass.
-  const Selected ours = select(wm, false, false, false, true);
-  EXPECT_EQ(ours.selection.action, PlayAction::Position);
-  EXPECT_EQ(names(ours.checks), (Names{"Intercept-", "Run-", "Mark-", "Position+"}));
-  EXPECT_NE(ours.checks[2].reason.find("our ball"), std::string::npos) << ours.checks[2].reason;
+  // Unless they own the ball (ours or loose) nobody marks: the others hold their positions.
+  const Selected notTheirs = select(wm, false, false, false, false);
+  EXPECT_EQ(notTheirs.selection.action, PlayAction::Position);
+  EXPECT_EQ(names(notTheirs.checks), (Names{"Intercept-", "Run-", "Mark-", "Position+"}));
+  EXPECT_NE(notTheirs.checks[2].reason.find("not theirs"), std::string::npos)
+      << notTheirs.checks[2].reason;
 }
 
 TEST(Goalie, CatchesAMovingBallAndGuardsOtherwise) {

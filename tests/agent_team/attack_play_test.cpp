@@ -110,16 +110,18 @@ TEST(AttackPlay, PassToShooterGoesBeforeTheSafestPassOnlyWhenSwitchedOn) {
 
 TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   const AgentParams p = shippedParams();
-  // Shipped off (attack.shootAnyway_m 0: it measured worse on 20 matches, docs/team.md); the
-  // rule is checked switched on at 8 m.
+  // Shipped at 12 m (docs/team.md, session 14); checked here at 8 m and switched off (0).
   AttackParams a;
   a.shootAnyway_m = 8.0;
+  AttackParams off;
+  off.shootAnyway_m = 0.0;
   // 5.7 m out, keeper on his guard spot: every target refused GoalieFaster.
   WorldModel wm = onTheBall({9.0, 0.0}, {9.3, 0.0});
   add(wm.opponents, Side::Right, 1, {14.7, 0.0});
   const ShootTrace s = shootToGoal(wm, p);
   ASSERT_FALSE(s.ok);
-  EXPECT_EQ(blockedShotTarget(wm, s, p.attack), -1);
+  EXPECT_EQ(blockedShotTarget(wm, s, off), -1);
+  EXPECT_GE(blockedShotTarget(wm, s, p.attack), 0);
   const int best = blockedShotTarget(wm, s, a);
   ASSERT_GE(best, 0);
   for (const auto& t : s.targets) {
@@ -140,11 +142,19 @@ TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   si.dribbleEnabled = false;
   si.attackEnabled = true;
   si.blockedShotTarget = best;
+  si.keeperCoversGoal = false;
   std::vector<CheckTrace> checks;
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Shoot);
-  EXPECT_EQ(names(checks),
-            (Names{"Shoot-", "PassToShooter-", "Pass-", "Dribble-", "ShootAnyway+"}));
+  EXPECT_EQ(names(checks), (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway+"}));
   EXPECT_NE(checks.back().reason.find("keeper slowest"), std::string::npos);
+
+  // A keeper whose reach spans the mouth catches such shots: dribble, or clear the ball.
+  si.keeperCoversGoal = true;
+  checks.clear();
+  EXPECT_EQ(selectAction(si, checks).action, PlayAction::Clear);
+  EXPECT_EQ(names(checks),
+            (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway-", "Dribble-", "Clear+"}));
+  EXPECT_NE(checks[3].reason.find("covers the mouth"), std::string::npos) << checks[4].reason;
 }
 
 TEST(AttackPlay, AttackersTakeTheirFinishingSpotsInTheAttackingThird) {
