@@ -41,13 +41,31 @@ constexpr const char* kGoalRateProfile = "embedded-paper-goal-rate";  // the pap
 // The catch-margin sweep's profiles are named by their margin: embedded-margin-0.2.
 constexpr std::string_view kSweepPrefix = "embedded-margin-";
 
-// The run of a against b on a profile.
+std::uint64_t firstSeed(const TournamentResults& r) {
+  return r.matches.empty() ? 0 : r.matches.front().seed;
+}
+
+// Every run of a against b on a profile, by first seed.
+std::vector<const TournamentResults*> runsOf(const std::vector<TournamentResults>& runs,
+                                             const std::string& a, const std::string& b,
+                                             const std::string& profile) {
+  std::vector<const TournamentResults*> found;
+  for (const TournamentResults& r : runs) {
+    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == profile) {
+      found.push_back(&r);
+    }
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto* x, const auto* y) { return firstSeed(*x) < firstSeed(*y); });
+  return found;
+}
+
+// The run of a against b on a profile. A second run of the same teams on later seeds is a
+// held-out check (the goal-rate-seeds block); the main run is the one from the lowest seed.
 const TournamentResults* findRun(const std::vector<TournamentResults>& runs, const std::string& a,
                                  const std::string& b, const std::string& profile = kMainProfile) {
-  for (const TournamentResults& r : runs) {
-    if (r.setup.teamA == a && r.setup.teamB == b && r.setup.profile == profile) return &r;
-  }
-  return nullptr;
+  const std::vector<const TournamentResults*> found = runsOf(runs, a, b, profile);
+  return found.empty() ? nullptr : found.front();
 }
 
 std::string setupBlock(const TournamentResults& main) {
@@ -246,6 +264,30 @@ std::string goalRateBlock(const std::vector<TournamentResults>& runs,
   return block(*run);
 }
 
+// Every run of the full team against the baseline at the paper's goal rate, by first seed: the
+// main run, whose seeds 1..20 chose the profile's margin and the team's variants, and the
+// held-out runs on seeds that chose nothing.
+std::string goalRateSeedsBlock(const std::vector<TournamentResults>& runs) {
+  std::ostringstream out;
+  out << "| seeds | matches | GF | GA | difference [95% CI] | won / drawn / lost | Wilcoxon p |\n"
+         "|---|---|---|---|---|---|---|\n";
+  const auto rows = runsOf(runs, "scorpius", "baseline", kGoalRateProfile);
+  if (rows.empty()) out << "| not run |  |  |  |  |  |  |\n";
+  for (const TournamentResults* r : rows) {
+    const TournamentSummary s = summarize(*r);
+    const auto [lo, hi] = std::minmax_element(
+        r->matches.begin(), r->matches.end(),
+        [](const MatchRecord& x, const MatchRecord& y) { return x.seed < y.seed; });
+    out << "| "
+        << (r->matches.empty() ? std::string("-")
+                               : std::to_string(lo->seed) + ".." + std::to_string(hi->seed))
+        << " | " << s.matches << " | " << fixed(s.goalsFor.mean) << " | "
+        << fixed(s.goalsAgainst.mean) << " | " << meanCi(s.goalDifference) << " | " << s.wins
+        << " / " << s.draws << " / " << s.losses << " | " << pValue(s.wilcoxon.pTwoSided) << " |\n";
+  }
+  return out.str();
+}
+
 // Replaces the body of block `name`; the markers stay so the doc can be regenerated.
 Status replaceBlock(std::string& doc, const std::string& name, const std::string& body) {
   const std::string open = "<!-- results:" + name + " -->";
@@ -320,7 +362,8 @@ Result<std::string> fillResultsDoc(std::string_view doc,
       {"sweep", [&] { return sweepBlock(runs); }},
       {"goal-rate-table1", [&] { return goalRateBlock(runs, table1Block); }},
       {"goal-rate-summary", [&] { return goalRateBlock(runs, summaryBlock); }},
-      {"goal-rate-ablation", [&] { return ablationBlock(runs, kGoalRateProfile); }}};
+      {"goal-rate-ablation", [&] { return ablationBlock(runs, kGoalRateProfile); }},
+      {"goal-rate-seeds", [&] { return goalRateSeedsBlock(runs); }}};
   for (const auto& [name, body] : blocks) {
     if (Status s = replaceBlock(out, name, body()); !s) return s.error();
   }

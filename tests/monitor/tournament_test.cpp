@@ -268,8 +268,9 @@ TournamentResults asRun(TournamentResults r, const std::string& a, const std::st
 // Every block fillResultsDoc writes, each holding `body`.
 std::string docWithEveryBlock(const std::string& body) {
   std::string doc = "# Results\n";
-  for (const char* b : {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper",
-                        "sweep", "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation"}) {
+  for (const char* b :
+       {"setup", "table1", "summary", "passes", "strategy", "ablation", "keeper", "sweep",
+        "goal-rate-table1", "goal-rate-summary", "goal-rate-ablation", "goal-rate-seeds"}) {
     doc += std::string("<!-- results:") + b + " -->\n" + body + "<!-- /results:" + b + " -->\n";
   }
   return doc;
@@ -317,6 +318,7 @@ TEST(TournamentReport, FillsEveryBlockFromTheRunsAndNamesAMissingOne) {
                       "embedded-paper-goal-rate."),
             std::string::npos);
   EXPECT_NE(block("sweep").find("| not run |"), std::string::npos);
+  EXPECT_NE(block("goal-rate-seeds").find("| not run |"), std::string::npos);
   // Filling again gives the same doc: the markers stay.
   EXPECT_EQ(fillResultsDoc(*filled, {keeper, keeperVariant, main, variant}).value(), *filled);
   const auto missing = fillResultsDoc("# no blocks\n", {main});
@@ -432,6 +434,36 @@ TEST(TournamentReport, TheGoalFrameReplaysTeamAsFirstGoalOnItsSide) {
   EXPECT_EQ(goalMatchArgs(run).value(), "--seed 4 --left baseline --right scorpius --at 12.00");
   run.matches[1].a.goalTimes_s = {250.5};
   EXPECT_EQ(goalMatchArgs(run).value(), "--seed 4 --left baseline --right scorpius --at 250.50");
+}
+
+// A second run of the same teams on later seeds is the held-out check: the tables read the run
+// from the lowest seed whatever the order of the runs, and the seeds block lists both.
+TEST(TournamentReport, AHeldOutRunOnLaterSeedsIsListedApartFromTheMainRun) {
+  const std::string doc = docWithEveryBlock("");
+  TournamentResults rate = asRun(paperTable1(), "scorpius", "baseline");
+  rate.setup.profile = "embedded-paper-goal-rate";
+  TournamentResults heldOut = rate;
+  for (MatchRecord& m : heldOut.matches) {
+    m.seed += 5;
+    m.b.goals += 2;  // 2.6 : 2.6
+  }
+  const TournamentResults main = asRun(paperTable1(), "scorpius", "baseline");
+  const auto filled = fillResultsDoc(doc, {main, heldOut, rate});
+  ASSERT_TRUE(filled) << filled.error().message;
+  const auto block = [&](const std::string& name) {
+    const auto from = filled->find("<!-- results:" + name + " -->");
+    return filled->substr(from, filled->find("<!-- /results:" + name + " -->") - from);
+  };
+  EXPECT_NE(block("goal-rate-summary").find("| goals against | 0.60 [-0.08, 1.28] | 0.60 ["),
+            std::string::npos)
+      << block("goal-rate-summary");
+  const std::string seeds = block("goal-rate-seeds");
+  const auto first =
+      seeds.find("| 1..5 | 5 | 2.60 | 0.60 | 2.00 [1.12, 2.88] | 5 / 0 / 0 | 0.062 |");
+  const auto later = seeds.find("| 6..10 | 5 | 2.60 | 2.60 | 0.00 [");
+  ASSERT_NE(first, std::string::npos) << seeds;
+  ASSERT_NE(later, std::string::npos) << seeds;
+  EXPECT_LT(first, later);
 }
 
 }  // namespace
