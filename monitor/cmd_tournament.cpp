@@ -242,7 +242,8 @@ void addTournamentReportCommand(CLI::App& app, ExitCode& exit) {
       "tournament-report", "Rewrite the generated tables of a results doc from tournament runs");
   cmd->add_option("runs", *dirs,
                   "tournament --out folders: the main run, ablations, keeper, sweep "
-                  "(embedded-margin-M) and goal-rate runs; each block reads its own profile")
+                  "(embedded-margin-M) and goal-rate runs; each block reads its own profile, "
+                  "and of two runs of the same teams the one from the lower seed")
       ->required();
   auto* docOption =
       cmd->add_option("--doc", *doc, "Markdown file with <!-- results:NAME --> blocks");
