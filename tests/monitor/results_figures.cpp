@@ -144,8 +144,16 @@ Status sweepFigure(std::vector<std::pair<double, TournamentResults>> runs,
   f.xmin = 0;
   f.xmax = std::max(0.8, runs.back().first);
   f.xtick = 0.1;
-  f.ymin = -1.5;
-  f.ymax = 2.5;
+  // The axis holds every interval and, half a goal beyond it, the label above or below it.
+  double lowest = -1.0;
+  double highest = 2.0;
+  for (const auto& [margin, run] : runs) {
+    const TournamentSummary s = summarize(run);
+    lowest = std::min(lowest, s.goalDifference.low());
+    highest = std::max(highest, s.goalDifference.high());
+  }
+  f.ymin = std::floor((lowest - 0.5) * 2.0) / 2.0;
+  f.ymax = std::ceil((highest + 0.5) * 2.0) / 2.0;
   f.ytick = 0.5;
   f.title = "Goal difference by the goalie's catch margin: scorpius - baseline, " +
             std::to_string(runs.front().second.matches.size()) + " matches a margin";
