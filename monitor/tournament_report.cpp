@@ -265,8 +265,8 @@ std::string goalRateBlock(const std::vector<TournamentResults>& runs,
 }
 
 // Every run of the full team against the baseline at the paper's goal rate, by first seed: the
-// main run, whose seeds 1..20 chose the profile's margin and the team's variants, and the
-// held-out runs on seeds that chose nothing.
+// main run, on whose seeds the profile's margin (1..20) and the team's variants (1..100) were
+// chosen, and the held-out runs on seeds that chose nothing.
 std::string goalRateSeedsBlock(const std::vector<TournamentResults>& runs) {
   std::ostringstream out;
   out << "| seeds | matches | GF | GA | difference [95% CI] | won / drawn / lost | Wilcoxon p |\n"

@@ -70,7 +70,7 @@ Verdict checkShootAnyway(const SelectionInputs& in) {
   if (in.indirectRestart) return {false, "indirect restart: no goal straight from it"};
   // A keeper whose reach spans the mouth catches these, and the lost ball starts their counter
   // (docs/team.md, session 4); one who leaves it open is beaten by some (session 14).
-  if (in.keeperCoversGoal) return {false, "their keeper covers the mouth: clear instead"};
+  if (in.keeperCoversGoal) return {false, "their keeper covers the mouth: dribble or clear"};
   const ShootTrace& s = in.phase1.shoot;
   if (in.blockedShotTarget < 0 || in.blockedShotTarget >= static_cast<int>(s.targets.size())) {
     return {false, "not GoodToGoal near their goal, or no target in reach"};

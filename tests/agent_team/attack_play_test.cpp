@@ -154,7 +154,7 @@ TEST(AttackPlay, ShootAnywayTakesTheKeepersSlowestTargetNearTheirGoal) {
   EXPECT_EQ(selectAction(si, checks).action, PlayAction::Clear);
   EXPECT_EQ(names(checks),
             (Names{"Shoot-", "PassToShooter-", "Pass-", "ShootAnyway-", "Dribble-", "Clear+"}));
-  EXPECT_NE(checks[3].reason.find("covers the mouth"), std::string::npos) << checks[4].reason;
+  EXPECT_NE(checks[3].reason.find("covers the mouth"), std::string::npos) << checks[3].reason;
 }
 
 TEST(AttackPlay, AttackersTakeTheirFinishingSpotsInTheAttackingThird) {
